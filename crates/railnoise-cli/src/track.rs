@@ -4,10 +4,9 @@ use std::f64::consts::TAU;
 use std::path::Path;
 
 use anyhow::Result;
-use num_complex::Complex64;
 use railnoise::scenario::{PreparedTrack, TrackModelName, TrackSpec};
 use railnoise::track::decay::{track_decay_rate, wave_decay_rate};
-use railnoise::track::{RationalReceptance, TrackParameters};
+use railnoise::track::{mismatch, FitBand, RationalReceptance, TrackParameters};
 use serde_json::{json, Value};
 
 use crate::load::load_scenario;
@@ -118,23 +117,25 @@ fn receptance_csv(case: &TrackCase) -> Result<Vec<u8>> {
     Ok(writer.into_inner()?)
 }
 
-/// Errors of eq. (7) against the exact receptance over a band [Hz]: (max dB, rms dB, max °).
+/// Errors of eq. (7) against the exact receptance over a band [Hz], 400 log-spaced frequencies:
+/// (max dB, rms dB, max °).
 fn errors(
     rational: &RationalReceptance,
     exact: &TrackParameters,
     band: [f64; 2],
 ) -> (f64, f64, f64) {
-    let n = 400;
-    let (mut max_db, mut sum, mut max_deg) = (0.0f64, 0.0, 0.0f64);
-    for i in 0..n {
-        let f = band[0] * (band[1] / band[0]).powf(i as f64 / (n - 1) as f64);
-        let ratio: Complex64 = rational.receptance(TAU * f) / exact.point_receptance(f);
-        let db = 20.0 * ratio.norm().log10();
-        max_db = max_db.max(db.abs());
-        sum += db * db;
-        max_deg = max_deg.max(ratio.arg().to_degrees().abs());
+    let frequencies = FitBand {
+        low_hz: band[0],
+        high_hz: band[1],
+        points: 400,
     }
-    (max_db, (sum / n as f64).sqrt(), max_deg)
+    .frequencies();
+    let m = mismatch(
+        &frequencies,
+        |f| rational.receptance(TAU * f),
+        |f| exact.point_receptance(f),
+    );
+    (m.max_error_db, m.rms_error_db, m.max_phase_error_deg)
 }
 
 fn fit_json(case: &TrackCase) -> Value {

@@ -1,6 +1,6 @@
 //! Section 3.3 and 5.3: the two-mass wheel of Fig. 7 and the three-mass wheel of Fig. 15.
 
-use railnoise::spectrum::bands_between;
+use railnoise::spectrum::{bands_between, Band};
 use railnoise::wheel::LumpedWheel;
 
 const TAU: f64 = std::f64::consts::TAU;
@@ -26,14 +26,10 @@ fn extreme_frequency(wheel: &LumpedWheel, from: f64, to: f64, largest: bool) -> 
 
 /// Band level of the receptance, 10 log₁₀ of the mean of |α|² over 200 log-spaced
 /// frequencies in the band [dB re 1 m/N].
-fn band_level(wheel: &LumpedWheel, lower: f64, upper: f64) -> f64 {
-    let n = 200;
-    let mean = (0..n)
-        .map(|i| lower * (upper / lower).powf((i as f64 + 0.5) / n as f64))
-        .map(|f| wheel.receptance(TAU * f).norm_sqr())
-        .sum::<f64>()
-        / n as f64;
-    10.0 * mean.log10()
+fn band_level(wheel: &LumpedWheel, band: &Band) -> f64 {
+    10.0 * band
+        .log_mean(200, |f| wheel.receptance(TAU * f).norm_sqr())
+        .log10()
 }
 
 #[test]
@@ -69,7 +65,7 @@ fn three_mass_wheel_matches_the_two_mass_wheel_below_1_khz() {
         .into_iter()
         .map(|b| {
             (
-                (band_level(&three, b.lower, b.upper) - band_level(&two, b.lower, b.upper)).abs(),
+                (band_level(&three, &b) - band_level(&two, &b)).abs(),
                 b.nominal,
             )
         })

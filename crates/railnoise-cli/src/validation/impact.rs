@@ -7,7 +7,7 @@ use railnoise::geometry::envelope::{rolling_circle, SampledProfile};
 use railnoise::geometry::{ChordFlat, Defect, ParabolicFlat, RailDip, WheelTrajectory};
 use railnoise::interaction::{ImpactSummary, SimulationOptions, Simulator};
 use railnoise::scenario::{Case, Scenario};
-use railnoise::spectrum::bands_between;
+use railnoise::spectrum::{bands_between, Band};
 use railnoise::wheel::LumpedWheel;
 
 use super::markdown::{verdict, Table};
@@ -203,13 +203,10 @@ fn trajectory_figure() -> Result<String> {
     )
 }
 
-fn band_level(wheel: &LumpedWheel, lower: f64, upper: f64) -> f64 {
-    let mean = (0..200)
-        .map(|i| lower * (upper / lower).powf((i as f64 + 0.5) / 200.0))
-        .map(|f| wheel.receptance(TAU * f).norm_sqr())
-        .sum::<f64>()
-        / 200.0;
-    10.0 * mean.log10()
+fn band_level(wheel: &LumpedWheel, band: &Band) -> f64 {
+    10.0 * band
+        .log_mean(200, |f| wheel.receptance(TAU * f).norm_sqr())
+        .log10()
 }
 
 fn wheels(text: &mut String, figures: &mut Vec<(String, String)>) {
@@ -238,7 +235,7 @@ fn wheels(text: &mut String, figures: &mut Vec<(String, String)>) {
         .into_iter()
         .map(|b| {
             (
-                (band_level(&three, b.lower, b.upper) - band_level(&two, b.lower, b.upper)).abs(),
+                (band_level(&three, &b) - band_level(&two, &b)).abs(),
                 b.nominal,
             )
         })

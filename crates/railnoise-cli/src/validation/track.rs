@@ -20,22 +20,21 @@ use crate::plot::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, St
 
 const RADIUS: f64 = 0.46;
 
-/// Largest |dB| and |°| of a/b over log-spaced frequencies in [low, high] [Hz].
+/// Largest |dB| and |°| of a/b over 400 log-spaced frequencies in [low, high] [Hz].
 fn mismatch(
     low: f64,
     high: f64,
     a: impl Fn(f64) -> Complex64,
     b: impl Fn(f64) -> Complex64,
 ) -> (f64, f64) {
-    (0..400)
-        .map(|i| low * (high / low).powf(i as f64 / 399.0))
-        .map(|f| a(f) / b(f))
-        .fold((0.0, 0.0), |(db, deg), r| {
-            (
-                f64::max(db, (20.0 * r.norm().log10()).abs()),
-                f64::max(deg, r.arg().to_degrees().abs()),
-            )
-        })
+    let frequencies = FitBand {
+        low_hz: low,
+        high_hz: high,
+        points: 400,
+    }
+    .frequencies();
+    let m = railnoise::track::mismatch(&frequencies, a, b);
+    (m.max_error_db, m.max_phase_error_deg)
 }
 
 pub fn section() -> Result<Section> {

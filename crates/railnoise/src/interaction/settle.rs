@@ -30,7 +30,8 @@ pub(crate) struct SettleBound {
     left: Vec<Vec<Complex64>>,
     /// |k_H C_δ uᵢ| for each mode.
     weight: Vec<f64>,
-    threshold: f64,
+    /// The static load W [N].
+    load: f64,
 }
 
 impl SettleBound {
@@ -70,14 +71,14 @@ impl SettleBound {
             equilibrium: equilibrium.to_vec(),
             left,
             weight,
-            threshold: SETTLED_FORCE_FRACTION * system.static_load,
+            load: system.static_load,
         })
     }
 
     /// Whether, from state y on, the contact force can no longer exceed `peak` [N] nor fall
     /// below `minimum` [N].
     pub(crate) fn settled(&self, y: &[f64], peak: f64, minimum: f64) -> bool {
-        let load = self.threshold / SETTLED_FORCE_FRACTION;
+        let load = self.load;
         let margin = (0.5 * (peak - load))
             .min(0.5 * (load - minimum))
             .min(LINEAR_TAIL_FRACTION * load);
@@ -98,6 +99,6 @@ impl SettleBound {
                     .norm()
             })
             .sum();
-        bound < self.threshold.max(margin)
+        bound < (SETTLED_FORCE_FRACTION * load).max(margin)
     }
 }

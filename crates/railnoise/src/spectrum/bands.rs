@@ -57,6 +57,16 @@ impl Band {
     pub fn contains(&self, frequency: f64) -> bool {
         frequency >= self.lower && frequency < self.upper
     }
+
+    /// The mean of a continuous spectrum `value(f)` over the band, on `points` log-spaced
+    /// frequencies at the centres of equal log intervals (for band levels of a receptance).
+    pub fn log_mean(&self, points: usize, value: impl Fn(f64) -> f64) -> f64 {
+        let ratio = self.upper / self.lower;
+        (0..points)
+            .map(|i| value(self.lower * ratio.powf((i as f64 + 0.5) / points as f64)))
+            .sum::<f64>()
+            / points as f64
+    }
 }
 
 /// Lowest and highest band numbers whose labels [`bands_between`] knows: 1 Hz and 200 kHz.
@@ -112,6 +122,16 @@ impl BandLevel {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_log_mean_of_a_power_law_is_its_integral_mean() {
+        // The mean of 1/f over log-spaced points is ∫ (1/f) d(ln f)/Δ ln f = (1/f_l − 1/f_u)/ln(f_u/f_l)
+        // to the midpoint rule's error, O(1/points²).
+        let band = Band::from_index(0);
+        let exact = (1.0 / band.lower - 1.0 / band.upper) / (band.upper / band.lower).ln();
+        assert!((band.log_mean(200, |f| 1.0 / f) / exact - 1.0).abs() < 1e-5);
+        assert_eq!(band.log_mean(10, |_| 2.5), 2.5);
+    }
 
     #[test]
     fn the_1khz_band_and_its_neighbours() {

@@ -24,6 +24,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::track::accuracy::mismatch;
 use crate::track::continuous::TrackParameters;
 use crate::track::log_fit::{self, Factored};
 use crate::track::rational::RationalReceptance;
@@ -490,26 +491,19 @@ fn report(
     poles: Vec<Complex64>,
     residues: Vec<Complex64>,
 ) -> FitReport {
-    let mut max_db = 0.0;
-    let mut worst = frequencies_hz[0];
-    let mut sum_db2 = 0.0;
-    let mut max_deg: f64 = 0.0;
-    for (&f, &h) in frequencies_hz.iter().zip(receptance) {
-        let ratio = fit.receptance(2.0 * PI * f) / h;
-        let db = 20.0 * ratio.norm().log10();
-        if db.abs() > max_db {
-            max_db = db.abs();
-            worst = f;
-        }
-        sum_db2 += db * db;
-        max_deg = max_deg.max(ratio.arg().to_degrees().abs());
-    }
+    // The samples are given at the frequencies, in order: look each one up by its index.
+    let index = |f: f64| frequencies_hz.partition_point(|&g| g < f);
+    let m = mismatch(
+        frequencies_hz,
+        |f| fit.receptance(2.0 * PI * f),
+        |f| receptance[index(f)],
+    );
     FitReport {
         poles,
         residues,
-        max_error_db: max_db,
-        rms_error_db: (sum_db2 / frequencies_hz.len() as f64).sqrt(),
-        max_phase_error_deg: max_deg,
-        worst_frequency_hz: worst,
+        max_error_db: m.max_error_db,
+        rms_error_db: m.rms_error_db,
+        max_phase_error_deg: m.max_phase_error_deg,
+        worst_frequency_hz: m.worst_frequency_hz,
     }
 }

@@ -7,6 +7,7 @@
 //! [`decay`] gives the decay rates along the rail; [`TrackReceptance`] is any of these receptances in
 //! the frequency domain.
 
+pub mod accuracy;
 pub mod continuous;
 pub mod decay;
 pub mod fit;
@@ -17,6 +18,7 @@ pub mod rational;
 pub mod state_space;
 mod vector_fitting;
 
+pub use accuracy::{mismatch, Mismatch};
 pub use continuous::{BeamTheory, Foundation, TrackParameters};
 pub use fit::{
     fit_receptance, fit_track, FitBand, FitCriterion, FitOptions, FitReport, RationalFit,

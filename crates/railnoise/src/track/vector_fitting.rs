@@ -180,7 +180,23 @@ fn fixed_relocation_step(
     n: usize,
     k: usize,
 ) -> Result<Vec<Pole>> {
-    let mut matrix = Mat::<f64>::zeros(2 * k, 2 * n);
+    let (matrix, rhs) = fitting_system(samples, poles, n, k, true);
+    let x = solve_scaled(&matrix, &rhs);
+    let zeros = sigma_zeros(poles, &x[n..2 * n], 1.0)?;
+    Ok(classify(&zeros))
+}
+
+/// The weighted least-squares system w Σcφ ≈ w H on the basis of `poles` (real and imaginary
+/// parts stacked), with, if `with_sigma`, the columns −w H φ of σ's coefficients after them.
+fn fitting_system(
+    samples: &Samples,
+    poles: &[Pole],
+    n: usize,
+    k: usize,
+    with_sigma: bool,
+) -> (Mat<f64>, Mat<f64>) {
+    let columns = if with_sigma { 2 * n } else { n };
+    let mut matrix = Mat::<f64>::zeros(2 * k, columns);
     let mut rhs = Mat::<f64>::zeros(2 * k, 1);
     let mut phi = Vec::with_capacity(n);
     for (row, ((&s, &h), &w)) in samples
@@ -193,14 +209,14 @@ fn fixed_relocation_step(
         basis(s, poles, &mut phi);
         for (col, &f) in phi.iter().enumerate() {
             put(&mut matrix, row, k, col, w * f);
-            put(&mut matrix, row, k, n + col, -w * h * f);
+            if with_sigma {
+                put(&mut matrix, row, k, n + col, -w * h * f);
+            }
         }
         rhs[(row, 0)] = (w * h).re;
         rhs[(k + row, 0)] = (w * h).im;
     }
-    let x = solve_scaled(&matrix, &rhs);
-    let zeros = sigma_zeros(poles, &x[n..2 * n], 1.0)?;
-    Ok(classify(&zeros))
+    (matrix, rhs)
 }
 
 /// Writes the real and imaginary parts of a complex equation coefficient.
@@ -277,24 +293,7 @@ pub(crate) fn classify(roots: &[Complex64]) -> Vec<Pole> {
 /// the real coefficients in the order of [`basis`].
 pub(crate) fn residues(samples: &Samples, poles: &[Pole]) -> Vec<f64> {
     let n: usize = poles.iter().map(|p| p.size()).sum();
-    let k = samples.s.len();
-    let mut matrix = Mat::<f64>::zeros(2 * k, n);
-    let mut rhs = Mat::<f64>::zeros(2 * k, 1);
-    let mut phi = Vec::with_capacity(n);
-    for (row, ((&s, &h), &w)) in samples
-        .s
-        .iter()
-        .zip(samples.h)
-        .zip(samples.weight)
-        .enumerate()
-    {
-        basis(s, poles, &mut phi);
-        for (col, &f) in phi.iter().enumerate() {
-            put(&mut matrix, row, k, col, w * f);
-        }
-        rhs[(row, 0)] = (w * h).re;
-        rhs[(k + row, 0)] = (w * h).im;
-    }
+    let (matrix, rhs) = fitting_system(samples, poles, n, samples.s.len(), false);
     solve_scaled(&matrix, &rhs)
 }
 
