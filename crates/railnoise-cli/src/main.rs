@@ -13,6 +13,7 @@ mod run;
 mod section_plot;
 mod spectra;
 mod sweep;
+mod template;
 mod track;
 mod validation;
 mod wheel;
@@ -41,9 +42,15 @@ enum Command {
     Run {
         /// Scenario file (TOML); omit it for the built-in reference case.
         scenario: Option<PathBuf>,
-        /// Directory for summary.json, time_history.csv and time_history.svg.
+        /// Directory for summary.json, time_history.csv, time_history.svg,
+        /// force_spectrum.csv, force_spectrum.svg, equivalent_roughness.csv and
+        /// equivalent_roughness.svg.
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Steps of time_history.csv: every step, at most 50 000 rows per case (every k-th
+        /// step and the peak), or no file.
+        #[arg(long, value_enum, default_value_t = History::Decimated)]
+        history: History,
     },
     /// Run a scenario over a grid of speeds and loads, in parallel.
     Sweep {
@@ -55,7 +62,7 @@ enum Command {
         /// Static wheel loads [kN], as for the speeds; default: the scenario's load.
         #[arg(long, allow_hyphen_values = true)]
         loads_kn: Option<String>,
-        /// Directory for sweep.csv and sweep.svg.
+        /// Directory for sweep.csv, sweep_bands.csv and sweep.svg.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -104,12 +111,42 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+    /// Print a commented scenario to start from: `railnoise template run > my.toml`.
+    ///
+    /// It runs as printed; every optional key is there, commented out at its default.
+    Template {
+        /// Which: run (also for sweep and hybrid-check), contact, track or wheel-modes.
+        #[arg(value_enum, default_value_t = template::Template::Run)]
+        which: template::Template,
+    },
     /// Regenerate the comparison with the paper: validation.md and its figures.
     Validation {
         /// Directory for validation.md (figures go to its validation/ folder).
         #[arg(long, default_value = "docs")]
         out: PathBuf,
     },
+}
+
+/// Which steps `railnoise run` writes to time_history.csv.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum History {
+    /// Every integration step.
+    Full,
+    /// At most 50 000 rows per case: every k-th step, and the step of the peak force.
+    Decimated,
+    /// No time_history.csv.
+    None,
+}
+
+impl History {
+    fn rows(self) -> railnoise::study::HistoryRows {
+        use railnoise::study::HistoryRows;
+        match self {
+            History::Full => HistoryRows::Full,
+            History::Decimated => HistoryRows::default(),
+            History::None => HistoryRows::None,
+        }
+    }
 }
 
 /// An error in what the user gave us (exit code 1), as opposed to a failure of ours (2).
@@ -151,7 +188,11 @@ fn main() -> ExitCode {
         }
     };
     let outcome = match cli.command {
-        Command::Run { scenario, out } => run::run(scenario.as_deref(), &out),
+        Command::Run {
+            scenario,
+            out,
+            history,
+        } => run::run(scenario.as_deref(), &out, history.rows()),
         Command::Sweep {
             scenario,
             speeds_kmh,
@@ -167,6 +208,10 @@ fn main() -> ExitCode {
         Command::Wheel { scenario, out } => wheel::wheel(scenario.as_deref(), &out),
         Command::WheelModes { scenario, out } => {
             wheel_modes::wheel_modes(scenario.as_deref(), &out)
+        }
+        Command::Template { which } => {
+            template::template(which);
+            Ok(())
         }
         Command::Validation { out } => validation::validation(&out),
     };

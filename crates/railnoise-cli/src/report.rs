@@ -2,99 +2,21 @@
 //! CSV and its plot.
 
 use anyhow::Result;
-use railnoise::interaction::{ImpactResponse, TimeHistory};
-use railnoise::scenario::Case;
-use serde_json::{json, Value};
+use railnoise::study::{CaseOutcome, CaseSummary, HistoryRows};
 
 use crate::plot::{render_svg, Panel, Series};
 
-/// A case and its response.
-pub struct Outcome<'a> {
-    /// The case that was run.
-    pub case: &'a Case,
-    /// Its speed [m/s].
-    pub speed: f64,
-    /// What came out.
-    pub response: ImpactResponse,
-    /// The RK4 stability limit with the contact linearised at the peak force [s].
-    pub stability_limit: f64,
-    /// Overall levels of the revolution over 20–5000 Hz, when computed.
-    pub levels: Option<railnoise::roughness::OverallLevels>,
-}
-
 /// The summary of one case as JSON, keys carrying their units.
-pub fn summary_json(outcome: &Outcome) -> Value {
-    let s = &outcome.response.summary;
-    let r = &outcome.response;
-    json!({
-        "defect": outcome.case.label,
-        "speed_kmh": outcome.speed * 3.6,
-        "static_load_kn": s.static_load / 1e3,
-        "wheel_radius_m": outcome.case.wheel_radius,
-        "hertz_constant_gn_per_m1_5": outcome.case.system.contact.constant / 1e9,
-        "peak_force_kn": s.peak_force / 1e3,
-        "peak_time_ms": s.peak_time * 1e3,
-        "peak_ratio": s.peak_ratio(),
-        "min_force_kn": s.min_force / 1e3,
-        "min_force_time_ms": s.min_force_time * 1e3,
-        "loss_of_contact_count": s.loss_of_contact_count(),
-        "time_out_of_contact_ms": s.time_out_of_contact() * 1e3,
-        "losses_of_contact": s.losses_of_contact.iter().map(|l| json!({
-            "start_ms": l.start * 1e3, "end_ms": l.end * 1e3,
-        })).collect::<Vec<_>>(),
-        "impact_count": s.impacts.len(),
-        "impacts": s.impacts.iter().map(|i| json!({
-            "time_ms": i.time * 1e3, "peak_force_kn": i.peak_force / 1e3, "peak_time_ms": i.peak_time * 1e3,
-        })).collect::<Vec<_>>(),
-        "time_step_us": r.time_step * 1e6,
-        "stability_limit_us": outcome.stability_limit * 1e6,
-        "revolution_ms": outcome.case.trajectory.circumference() / outcome.speed * 1e3,
-        "revolutions": r.revolutions,
-        "periodic_change": if r.periodic_change.is_finite() { json!(r.periodic_change) } else { Value::Null },
-        "steps": r.steps,
-        "track": track_json(outcome.case),
-        "levels_20_5000_hz": outcome.levels.map(|l| json!({
-            "force_db_re_1_n": finite(l.force_db),
-            "equivalent_roughness_db_re_1_um": finite(l.equivalent_roughness_db),
-            "x0_db_re_1_um": finite(l.trajectory_db),
-        })),
-    })
-}
-
-/// A number for JSON: null when not finite.
-fn finite(value: f64) -> Value {
-    if value.is_finite() {
-        json!(value)
-    } else {
-        Value::Null
-    }
-}
-
-/// The track of a case: its order and, when fitted, the fit's errors against the exact
-/// receptance over the fit band.
-fn track_json(case: &Case) -> Value {
-    let fit = case.track.fit.as_ref().map(|f| {
-        json!({
-            "band_hz": case.track.fit_band_hz,
-            "max_error_db": f.report.max_error_db,
-            "rms_error_db": f.report.rms_error_db,
-            "max_phase_error_deg": f.report.max_phase_error_deg,
-        })
-    });
-    json!({
-        "order": case.track.receptance.order(),
-        "numerator_si": case.track.receptance.numerator,
-        "denominator_si": case.track.receptance.denominator,
-        "fit": fit,
-    })
+pub fn summary_json(outcome: &CaseOutcome) -> Result<serde_json::Value> {
+    Ok(serde_json::to_value(CaseSummary::of(outcome))?)
 }
 
 /// One row of the summary table: its label and how to fill a case's cell.
-type TableRow = (&'static str, Box<dyn Fn(&Outcome) -> String>);
+type TableRow = (&'static str, Box<dyn Fn(&CaseOutcome) -> String>);
 
 /// The summary table printed by `railnoise run`: one row per quantity, one column per case.
-pub fn summary_table(outcomes: &[Outcome]) -> String {
-    let fmt_losses = |o: &Outcome| {
+pub fn summary_table(outcomes: &[CaseOutcome]) -> String {
+    let fmt_losses = |o: &CaseOutcome| {
         let s = &o.response.summary;
         if s.losses_of_contact.is_empty() {
             "none".to_string()
@@ -142,11 +64,11 @@ pub fn summary_table(outcomes: &[Outcome]) -> String {
             Box::new(|o| format!("{:.3}", o.response.summary.time_out_of_contact() * 1e3)),
         ),
         (
-            "impacts",
+            "impacts (re-contacts after a loss)",
             Box::new(|o| o.response.summary.impacts.len().to_string()),
         ),
         (
-            "  impact peaks [kN]",
+            "  re-contact peaks [kN]",
             Box::new(|o| {
                 let peaks: Vec<String> = o
                     .response
@@ -212,8 +134,8 @@ pub fn summary_table(outcomes: &[Outcome]) -> String {
     table
 }
 
-/// The time histories of all cases as CSV (SI units, one row per step).
-pub fn time_history_csv(outcomes: &[Outcome]) -> Result<Vec<u8>> {
+/// The time histories of all cases as CSV (SI units, one row per kept step).
+pub fn time_history_csv(outcomes: &[CaseOutcome], rows: HistoryRows) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record([
         "defect",
@@ -229,7 +151,13 @@ pub fn time_history_csv(outcomes: &[Outcome]) -> Result<Vec<u8>> {
         let Some(h) = outcome.response.history.as_ref() else {
             continue;
         };
-        for i in 0..h.len() {
+        let peak = h
+            .contact_force
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map_or(0, |(i, _)| i);
+        for i in rows.indices(h.len(), peak) {
             writer.write_record([
                 outcome.case.label.clone(),
                 h.time[i].to_string(),
@@ -247,7 +175,7 @@ pub fn time_history_csv(outcomes: &[Outcome]) -> Result<Vec<u8>> {
 
 /// How much of the revolution the plot shows [s]: the defects, the impacts after them and a
 /// little of the decay, as Figs. 10 and 11 do.
-fn plot_window(outcome: &Outcome) -> f64 {
+fn plot_window(outcome: &CaseOutcome) -> f64 {
     let passage = outcome.case.trajectory.end_of_defects() / outcome.speed;
     let last_impact = outcome
         .response
@@ -263,7 +191,7 @@ fn plot_window(outcome: &Outcome) -> f64 {
 }
 
 /// Force (upper) and displacements (lower) around the defect for each case, like Fig. 10.
-pub fn time_history_svg(outcomes: &[Outcome]) -> Result<String> {
+pub fn time_history_svg(outcomes: &[CaseOutcome]) -> Result<String> {
     let mut panels = Vec::new();
     for outcome in outcomes {
         let Some(h) = outcome.response.history.as_ref() else {
@@ -324,9 +252,4 @@ fn scaled(values: &[f64], factor: f64) -> Vec<f64> {
 fn from_start(values: &[f64], factor: f64) -> Vec<f64> {
     let start = values.first().copied().unwrap_or(0.0);
     values.iter().map(|v| (v - start) * factor).collect()
-}
-
-/// Whether a response recorded a history (always, for `run`).
-pub fn has_history(history: &Option<TimeHistory>) -> bool {
-    history.as_ref().is_some_and(|h| !h.is_empty())
 }

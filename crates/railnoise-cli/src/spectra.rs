@@ -2,88 +2,36 @@
 //! Figs. 12, 18 and 19.
 
 use anyhow::Result;
-use railnoise::interaction::{ImpactResponse, LinearInteraction};
-use railnoise::roughness::{ImpactSpectra, OverallLevels, RoughnessBand};
-use railnoise::scenario::Case;
-use railnoise::spectrum::{third_octave_bands, Reference};
+use railnoise::roughness::RoughnessBand;
+use railnoise::spectrum::Reference;
+use railnoise::study::{BandRow, CaseOutcome};
 
 use crate::plot::{render_svg, Panel, Series};
 
-/// The band range of the overall levels [Hz]: section 6.1 compares 20–5000 Hz.
-pub const OVERALL_BANDS_HZ: [f64; 2] = [20.0, 5000.0];
-
-/// The spectra of one case over one revolution.
-pub struct CaseSpectra {
-    /// Label of the case.
-    pub label: String,
-    /// The line spectra.
-    pub spectra: ImpactSpectra,
-    /// One-third-octave levels, 10 Hz–10 kHz.
-    pub bands: Vec<RoughnessBand>,
-    /// Overall levels over 20–5000 Hz.
-    pub overall: OverallLevels,
-}
-
-/// The spectra of a run with its time history, R_eq through the run's own receptances.
-pub fn case_spectra(case: &Case, speed: f64, response: &ImpactResponse) -> Result<CaseSpectra> {
-    let history = response
-        .history
-        .as_ref()
-        .ok_or_else(|| anyhow::anyhow!("the run kept no time history"))?;
-    let interaction = LinearInteraction::of_system(&case.system)?;
-    let spectra = ImpactSpectra::new(
-        history,
-        speed,
-        case.wheel_radius,
-        &interaction,
-        &third_octave_bands(),
-    )?;
-    let bands = spectra.band_levels();
-    let in_range: Vec<RoughnessBand> = bands
-        .iter()
-        .copied()
-        .filter(|b| b.band.nominal >= OVERALL_BANDS_HZ[0] && b.band.nominal <= OVERALL_BANDS_HZ[1])
-        .collect();
-    Ok(CaseSpectra {
-        label: case.label.clone(),
-        overall: OverallLevels::of(&in_range),
-        spectra,
-        bands,
-    })
-}
-
 /// A level for a table: empty for a band with no harmonic in it (−∞ dB).
 pub fn cell(level_db: f64) -> String {
-    if level_db.is_finite() {
-        level_db.to_string()
-    } else {
-        String::new()
-    }
+    optional(level_db.is_finite().then_some(level_db))
+}
+
+/// A value that may not exist: empty when it does not.
+pub fn optional(value: Option<f64>) -> String {
+    value.map_or(String::new(), |v| v.to_string())
 }
 
 /// `force_spectrum.csv`: every line (narrowband, rms, dB re 1 N) and every one-third-octave
 /// band of the contact-force fluctuation.
-pub fn force_spectrum_csv(cases: &[CaseSpectra]) -> Result<Vec<u8>> {
+pub fn force_spectrum_csv(outcomes: &[CaseOutcome]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(["defect", "resolution", "frequency_hz", "force_db"])?;
-    for case in cases {
-        for (f, level) in case
-            .spectra
-            .force
-            .line_levels_db(Reference::Force)
-            .into_iter()
-            .skip(1)
-        {
-            writer.write_record([
-                case.label.as_str(),
-                "narrowband",
-                &f.to_string(),
-                &cell(level),
-            ])?;
+    for outcome in outcomes {
+        let (label, case) = (outcome.case.label.as_str(), &outcome.spectra);
+        // Harmonics 1, 2, …: the mean (the static load) is not a fluctuation.
+        for (f, level) in case.spectra.force.line_levels_db(Reference::Force) {
+            writer.write_record([label, "narrowband", &f.to_string(), &cell(level)])?;
         }
         for band in &case.bands {
             writer.write_record([
-                case.label.as_str(),
+                label,
                 "third-octave",
                 &band.band.nominal.to_string(),
                 &cell(band.force_db()),
@@ -94,20 +42,15 @@ pub fn force_spectrum_csv(cases: &[CaseSpectra]) -> Result<Vec<u8>> {
 }
 
 /// `equivalent_roughness.csv`: one row per one-third-octave band.
-pub fn equivalent_roughness_csv(cases: &[CaseSpectra]) -> Result<Vec<u8>> {
+pub fn equivalent_roughness_csv(outcomes: &[CaseOutcome]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record([
-        "defect",
-        "band_hz",
-        "wavelength_m",
-        "force_db",
-        "req_db",
-        "x0_db",
-    ])?;
-    for case in cases {
-        for band in &case.bands {
-            let mut row = vec![case.label.clone()];
-            row.extend(band_cells(band));
+    let mut header = vec!["defect"];
+    header.extend(BandRow::COLUMNS);
+    writer.write_record(&header)?;
+    for outcome in outcomes {
+        for band in &outcome.spectra.bands {
+            let mut row = vec![outcome.case.label.clone()];
+            row.extend(band_cells(&BandRow::of(band)));
             writer.write_record(&row)?;
         }
     }
@@ -115,13 +58,13 @@ pub fn equivalent_roughness_csv(cases: &[CaseSpectra]) -> Result<Vec<u8>> {
 }
 
 /// The band columns of the tables: `band_hz,wavelength_m,force_db,req_db,x0_db`.
-pub fn band_cells(band: &RoughnessBand) -> [String; 5] {
+pub fn band_cells(row: &BandRow) -> [String; 5] {
     [
-        band.band.nominal.to_string(),
-        band.wavelength.to_string(),
-        cell(band.force_db()),
-        cell(band.equivalent_roughness_db()),
-        cell(band.trajectory_db()),
+        row.band_hz.to_string(),
+        row.wavelength_m.to_string(),
+        optional(row.force_db),
+        optional(row.req_db),
+        optional(row.x0_db),
     ]
 }
 
@@ -145,18 +88,18 @@ fn band_series(
 }
 
 /// One-third-octave spectra of the contact force (Fig. 12).
-pub fn force_spectrum_svg(cases: &[CaseSpectra]) -> Result<String> {
+pub fn force_spectrum_svg(outcomes: &[CaseOutcome]) -> Result<String> {
     let panel = Panel {
         title: "One-third-octave spectrum of the contact force (Fig. 12)".into(),
         x_label: "frequency [Hz]".into(),
         y_label: "force [dB re 1 N]".into(),
         log_x: true,
-        series: cases
+        series: outcomes
             .iter()
-            .map(|c| {
+            .map(|o| {
                 band_series(
-                    c.label.clone(),
-                    &c.bands,
+                    o.case.label.clone(),
+                    &o.spectra.bands,
                     |b| b.band.nominal,
                     RoughnessBand::force_db,
                     false,
@@ -169,22 +112,23 @@ pub fn force_spectrum_svg(cases: &[CaseSpectra]) -> Result<String> {
 
 /// Equivalent roughness against the defect input, against frequency and wavelength
 /// (Figs. 18 and 19).
-pub fn roughness_svg(cases: &[CaseSpectra]) -> Result<String> {
+pub fn roughness_svg(outcomes: &[CaseOutcome]) -> Result<String> {
     let series = |x: &dyn Fn(&RoughnessBand) -> f64| {
-        cases
+        outcomes
             .iter()
-            .flat_map(|c| {
+            .flat_map(|o| {
+                let (label, bands) = (&o.case.label, &o.spectra.bands);
                 [
                     band_series(
-                        format!("{}: equivalent roughness", c.label),
-                        &c.bands,
+                        format!("{label}: equivalent roughness"),
+                        bands,
                         x,
                         RoughnessBand::equivalent_roughness_db,
                         false,
                     ),
                     band_series(
-                        format!("{}: input x0", c.label),
-                        &c.bands,
+                        format!("{label}: input x0"),
+                        bands,
                         x,
                         RoughnessBand::trajectory_db,
                         true,

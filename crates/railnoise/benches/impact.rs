@@ -7,13 +7,14 @@ use divan::counter::ItemsCount;
 use divan::Bencher;
 use railnoise::geometry::{Defect, ParabolicFlat, WheelTrajectory};
 use railnoise::interaction::{simulate, CoupledSystem, SimulationOptions, Simulator};
+use railnoise::paper;
 use railnoise::scenario::Scenario;
 
 fn main() {
     divan::main();
 }
 
-const RADIUS: f64 = 0.46;
+const RADIUS: f64 = paper::WHEEL_RADIUS;
 
 fn reference_system() -> CoupledSystem {
     let read = |_: &str| Err("no files".to_string());

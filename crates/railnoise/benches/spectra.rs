@@ -5,8 +5,9 @@
 
 use divan::Bencher;
 use railnoise::geometry::{Defect, ParabolicFlat, WheelTrajectory};
-use railnoise::hybrid::{hybrid_check, HybridCase, HybridModels};
+use railnoise::hybrid::hybrid_check;
 use railnoise::interaction::{simulate, LinearInteraction, SimulationOptions};
+use railnoise::paper;
 use railnoise::roughness::ImpactSpectra;
 use railnoise::scenario::Scenario;
 use railnoise::spectrum::{bands_between, third_octave_bands};
@@ -15,7 +16,7 @@ fn main() {
     divan::main();
 }
 
-const RADIUS: f64 = 0.46;
+const RADIUS: f64 = paper::WHEEL_RADIUS;
 
 /// The new 2 mm flat at 100 kN and 80 km/h: force and x₀ spectra of one revolution (24 000
 /// samples), R_eq through eq. (10) on the 1460 lines up to 11.2 kHz, then 31 bands.
@@ -48,8 +49,8 @@ fn one_revolution(bencher: Bencher) {
 /// The hybrid check over the Fig. 17 grid (18 cases, each two runs until periodic) on one core.
 #[divan::bench(sample_count = 5)]
 fn fig17_hybrid_grid(bencher: Bencher) {
-    let models = HybridModels::wu_thompson_2002();
-    let cases = HybridCase::fig17_grid();
+    let models = paper::hybrid_models();
+    let cases = paper::fig17_grid();
     let bands = bands_between(25.0, 5000.0);
     bencher.bench(|| {
         cases

@@ -23,14 +23,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::contact::HertzContact;
 use crate::error::Result;
-use crate::geometry::{Defect, ParabolicFlat, WheelTrajectory};
+use crate::geometry::WheelTrajectory;
 use crate::interaction::{
     simulate, CoupledSystem, ImpactResponse, LinearInteraction, Revolutions, SimulationOptions,
 };
 use crate::roughness::equivalent_roughness;
 use crate::spectrum::{Band, BandLevel, LineSpectrum, Reference};
 use crate::track::RationalReceptance;
-use crate::units::{KMH, KN, MM};
 use crate::wheel::LumpedWheel;
 
 /// Largest relative change of the state over the last revolution that counts as periodic.
@@ -38,9 +37,6 @@ pub const PERIODIC_TOLERANCE: f64 = 1e-4;
 
 /// Most revolutions integrated before a run counts as not periodic.
 pub const MAX_REVOLUTIONS: usize = 8;
-
-/// Wheel radius of the paper's wheel, section 4.3 [m].
-const PAPER_WHEEL_RADIUS: f64 = 0.46;
 
 /// The models of the comparison.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,19 +51,6 @@ pub struct HybridModels {
     pub track: RationalReceptance,
 }
 
-impl HybridModels {
-    /// The paper's: the two-mass wheel of Fig. 7, the three-mass wheel of Fig. 15,
-    /// C_H = 93.7 GN/m^1.5 and the track of Fig. 6.
-    pub fn wu_thompson_2002() -> Self {
-        HybridModels {
-            simple_wheel: LumpedWheel::two_mass(),
-            modal_wheel: LumpedWheel::three_mass(),
-            contact: HertzContact::default(),
-            track: RationalReceptance::wu_thompson_2002(),
-        }
-    }
-}
-
 /// One case: defects on the wheel, a load and a speed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HybridCase {
@@ -79,51 +62,6 @@ pub struct HybridCase {
     pub static_load: f64,
     /// Train speed V [m/s].
     pub speed: f64,
-}
-
-impl HybridCase {
-    /// A new flat of eq. (4) of depth d [m] (its length l [m] if given, else √(8rd)) on the
-    /// paper's 0.46 m wheel.
-    ///
-    /// # Errors
-    /// As for [`ParabolicFlat::new_flat`].
-    pub fn new_flat(depth: f64, length: Option<f64>, static_load: f64, speed: f64) -> Result<Self> {
-        let radius = PAPER_WHEEL_RADIUS;
-        let flat = ParabolicFlat::new_flat(Some(depth), length, radius)?;
-        Ok(HybridCase {
-            label: format!(
-                "new flat {} mm, {} kN, {} km/h",
-                depth / MM,
-                static_load / KN,
-                (speed / KMH).round()
-            ),
-            trajectory: WheelTrajectory::single(Defect::NewFlat(flat), radius)?,
-            static_load,
-            speed,
-        })
-    }
-
-    /// Fig. 16: a new 2 mm flat (86 mm long, section 4.3), 50 kN, 80 km/h.
-    pub fn fig16() -> Self {
-        Self::new_flat(2e-3, Some(0.086), 50e3, 80.0 * KMH).expect("the paper's flat is valid")
-    }
-
-    /// The grid of Fig. 17: new flats of 1 mm (60.7 mm long) and 2 mm (86 mm) × loads of 25,
-    /// 50 and 100 kN × speeds of 40, 80 and 160 km/h.
-    pub fn fig17_grid() -> Vec<Self> {
-        let mut cases = Vec::new();
-        for (depth, length) in [(1e-3, None), (2e-3, Some(0.086))] {
-            for load in [25e3, 50e3, 100e3] {
-                for speed in [40.0, 80.0, 160.0] {
-                    cases.push(
-                        Self::new_flat(depth, length, load, speed * KMH)
-                            .expect("the paper's flats are valid"),
-                    );
-                }
-            }
-        }
-        cases
-    }
 }
 
 /// Wheel velocity at the contact in one band, by the three routes [(m/s)²].
@@ -177,6 +115,42 @@ pub struct HybridComparison {
     pub revolutions: [usize; 2],
     /// Relative change of the state over the last revolution, direct and simple-wheel run.
     pub periodic_change: [f64; 2],
+}
+
+/// The worst bands of a comparison over a frequency range (section 5.3 judges 25–5000 Hz).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HybridWorstBands {
+    /// Largest |direct − hybrid| [dB].
+    pub largest_error_db: f64,
+    /// Nominal frequency of its band [Hz].
+    pub largest_error_band_hz: f64,
+    /// Largest correction hybrid − simple wheel [dB].
+    pub largest_correction_db: f64,
+    /// Nominal frequency of its band [Hz].
+    pub largest_correction_band_hz: f64,
+    /// Most revolutions either run integrated.
+    pub revolutions: usize,
+}
+
+impl HybridComparison {
+    /// The worst bands with nominal frequencies in `[low, high]` [Hz] that hold a harmonic;
+    /// `None` when none does.
+    pub fn worst_bands(&self, low_hz: f64, high_hz: f64) -> Option<HybridWorstBands> {
+        let in_range = self.bands.iter().filter(|b| {
+            b.band.nominal >= low_hz && b.band.nominal <= high_hz && b.error_db().is_finite()
+        });
+        let worst = in_range
+            .clone()
+            .max_by(|a, b| a.error_db().abs().total_cmp(&b.error_db().abs()))?;
+        let correction = in_range.max_by(|a, b| a.correction_db().total_cmp(&b.correction_db()))?;
+        Some(HybridWorstBands {
+            largest_error_db: worst.error_db().abs(),
+            largest_error_band_hz: worst.band.nominal,
+            largest_correction_db: correction.correction_db(),
+            largest_correction_band_hz: correction.band.nominal,
+            revolutions: self.revolutions[0].max(self.revolutions[1]),
+        })
+    }
 }
 
 /// Runs one case and compares the routes in the given bands.

@@ -14,6 +14,10 @@
 //! 7. [`roughness`]: the equivalent roughness of eq. (10), the input of a noise model;
 //! 8. [`hybrid`]: the hybrid method checked against direct integration (section 5.3).
 //!
+//! [`study`] is the pipeline every front end calls (a case → response → spectra → levels, sweeps
+//! over speeds and loads, the hybrid check); [`paper`] holds the paper's cases; [`scenario`]
+//! reads scenario files.
+//!
 //! ```
 //! use railnoise::contact::HertzContact;
 //! use railnoise::geometry::{Defect, ParabolicFlat, WheelTrajectory};
@@ -45,9 +49,11 @@ pub mod error;
 pub mod geometry;
 pub mod hybrid;
 pub mod interaction;
+pub mod paper;
 pub mod roughness;
 pub mod scenario;
 pub mod spectrum;
+pub mod study;
 pub mod track;
 pub mod units;
 pub mod wheel;

@@ -1,7 +1,8 @@
 //! Section 5.3: the hybrid method against direct integration with the three-mass wheel of
 //! Fig. 15 (Figs. 16 and 17).
 
-use railnoise::hybrid::{hybrid_check, HybridBand, HybridCase, HybridModels, PERIODIC_TOLERANCE};
+use railnoise::hybrid::{hybrid_check, HybridBand, PERIODIC_TOLERANCE};
+use railnoise::paper;
 use railnoise::spectrum::{bands_between, Band};
 
 /// The bands of Figs. 16 and 17: 25 Hz to 5 kHz.
@@ -22,12 +23,7 @@ fn worst(bands: &[HybridBand], value: impl Fn(&HybridBand) -> f64) -> (f64, f64)
 
 #[test]
 fn fig16_direct_and_hybrid_agree_and_the_correction_is_at_the_resonance() {
-    let comparison = hybrid_check(
-        &HybridModels::wu_thompson_2002(),
-        &HybridCase::fig16(),
-        &bands(),
-    )
-    .unwrap();
+    let comparison = hybrid_check(&paper::hybrid_models(), &paper::fig16_case(), &bands()).unwrap();
     assert!(comparison
         .periodic_change
         .iter()
@@ -69,10 +65,10 @@ fn fig16_direct_and_hybrid_agree_and_the_correction_is_at_the_resonance() {
 fn fig17_the_hybrid_error_stays_below_2_db_over_the_grid() {
     // Loads of 25, 50 and 100 kN × 40, 80 and 160 km/h × new flats of 1 and 2 mm: "the error
     // in this band is found to be less than 2 dB in every case", and very small elsewhere.
-    let models = HybridModels::wu_thompson_2002();
+    let models = paper::hybrid_models();
     let bands = bands();
     let mut worst_case = (0.0, 0.0, String::new());
-    for case in HybridCase::fig17_grid() {
+    for case in paper::fig17_grid() {
         let comparison = hybrid_check(&models, &case, &bands).unwrap();
         let (error, band) = worst(&comparison.bands, HybridBand::error_db);
         if error.abs() > f64::abs(worst_case.0) {

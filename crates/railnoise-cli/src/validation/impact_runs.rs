@@ -10,7 +10,9 @@ use railnoise::scenario::Case;
 use super::impact::{case_with, summary, FLATS};
 use super::markdown::{verdict, Table};
 use crate::plot::{render_svg, Panel, Series};
-use crate::report::{time_history_svg, Outcome};
+use crate::report::time_history_svg;
+use railnoise::spectrum::third_octave_bands;
+use railnoise::study::run_case;
 
 pub(super) fn statements(text: &mut String) -> Result<()> {
     text.push_str(
@@ -238,19 +240,10 @@ pub(super) fn histories(text: &mut String, figures: &mut Vec<(String, String)>) 
         ),
     ] {
         let case = case_with(label, depth, length)?;
-        let simulator = Simulator::new(case.system.clone(), SimulationOptions::default())?;
         let outcomes = [30.0, 80.0]
             .iter()
-            .map(|&v| {
-                Ok(Outcome {
-                    case: &case,
-                    speed: v / 3.6,
-                    response: simulator.run(&case.trajectory, v / 3.6)?,
-                    stability_limit: f64::NAN,
-                    levels: None,
-                })
-            })
-            .collect::<Result<Vec<_>>>()?;
+            .map(|&v| run_case(&case, v / 3.6, &third_octave_bands()))
+            .collect::<Result<Vec<_>, _>>()?;
         figures.push((file.into(), time_history_svg(&outcomes)?));
         text.push_str(&format!("{figure}: ![{label}](validation/{file})\n\n"));
     }

@@ -4,18 +4,20 @@
 use anyhow::Result;
 use railnoise::contact::ContactLaw;
 use railnoise::geometry::{Defect, ParabolicFlat, WheelTrajectory};
-use railnoise::hybrid::{hybrid_check, HybridCase, HybridComparison, HybridModels};
+use railnoise::hybrid::{hybrid_check, HybridComparison};
 use railnoise::interaction::{simulate, LinearInteraction, Revolutions, SimulationOptions};
+use railnoise::paper;
 use railnoise::roughness::{ImpactSpectra, RoughnessBand};
 use railnoise::scenario::{Case, Scenario};
 use railnoise::spectrum::{a_weighting_db, bands_between, Band, LineSpectrum, Reference};
+use railnoise::study::{hybrid_bands, run_case, CaseOutcome, HybridStudy};
 
 use super::markdown::{verdict, Table};
 use super::Section;
-use crate::hybrid_check::{bands as hybrid_bands, grid_svg, hybrid_svg};
-use crate::spectra::{case_spectra, force_spectrum_svg, roughness_svg, CaseSpectra};
+use crate::hybrid_check::{grid_svg, hybrid_svg};
+use crate::spectra::{force_spectrum_svg, roughness_svg};
 
-const RADIUS: f64 = 0.46;
+const RADIUS: f64 = paper::WHEEL_RADIUS;
 
 /// The IEC 61260-1 / IEC 61672-1 table the library is checked against.
 const IEC_TABLE: &str = include_str!(
@@ -46,16 +48,14 @@ fn flat_case(new: bool, load_kn: f64) -> Result<Case> {
 }
 
 /// The spectra of a case at a speed [km/h], labelled with the speed.
-fn spectra_at(case: &Case, speed_kmh: f64) -> Result<CaseSpectra> {
-    let response = simulate(
-        &case.system,
-        &case.trajectory,
+fn spectra_at(case: &Case, speed_kmh: f64) -> Result<CaseOutcome> {
+    let mut outcome = run_case(
+        case,
         speed_kmh / 3.6,
-        &SimulationOptions::default(),
+        &railnoise::spectrum::third_octave_bands(),
     )?;
-    let mut spectra = case_spectra(case, speed_kmh / 3.6, &response)?;
-    spectra.label = format!("{speed_kmh} km/h");
-    Ok(spectra)
+    outcome.case.label = format!("{speed_kmh} km/h");
+    Ok(outcome)
 }
 
 pub fn section() -> Result<Section> {
@@ -261,9 +261,11 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
         .map(|&v| spectra_at(&rounded, v))
         .collect::<Result<Vec<_>>>()?;
     let (s30, s80) = (&new_spectra[0], &new_spectra[2]);
-    let (low30, high30) = difference_range(&s30.bands, 50.0, 2500.0);
-    let (low80, high80) = difference_range(&s80.bands, 50.0, 5000.0);
-    let overall = |s: &CaseSpectra| s.overall.equivalent_roughness_db - s.overall.trajectory_db;
+    let (low30, high30) = difference_range(&s30.spectra.bands, 50.0, 2500.0);
+    let (low80, high80) = difference_range(&s80.spectra.bands, 50.0, 5000.0);
+    let overall = |s: &CaseOutcome| {
+        s.spectra.overall.equivalent_roughness_db - s.spectra.overall.trajectory_db
+    };
     let mut table = Table::new(&["statement (section 6.1)", "railnoise", "agrees"]);
     table.row(vec![
         "30 km/h: R_eq very similar to x₀ (within 1 dB, 50–2500 Hz)".into(),
@@ -285,8 +287,8 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
         "80 km/h, overall 20–5000 Hz: 3–6 dB below".into(),
         format!(
             "R_eq {:.1}, x₀ {:.1} dB re 1 µm: {:+.2} dB",
-            s80.overall.equivalent_roughness_db,
-            s80.overall.trajectory_db,
+            s80.spectra.overall.equivalent_roughness_db,
+            s80.spectra.overall.trajectory_db,
             overall(s80)
         ),
         verdict(overall(s80) <= -3.0 && overall(s80) >= -6.0),
@@ -300,7 +302,8 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
     ]);
     for (v, s) in speeds.iter().zip(&new_spectra) {
         let level = |nominal: f64| {
-            s.bands
+            s.spectra
+                .bands
                 .iter()
                 .find(|b| b.band.nominal == nominal)
                 .map_or(f64::NAN, |b| b.force_db())
@@ -342,11 +345,9 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
 
 /// The worst |direct − hybrid| over 25–5000 Hz and its band.
 fn worst_error(c: &HybridComparison) -> (f64, f64) {
-    c.bands
-        .iter()
-        .filter(|b| b.band.nominal >= 25.0 && b.band.nominal <= 5000.0 && b.error_db().is_finite())
-        .map(|b| (b.error_db().abs(), b.band.nominal))
-        .fold((0.0, 0.0), |w, d| if d.0 > w.0 { d } else { w })
+    c.worst_bands(25.0, 5000.0).map_or((0.0, 0.0), |w| {
+        (w.largest_error_db, w.largest_error_band_hz)
+    })
 }
 
 fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> {
@@ -357,9 +358,9 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
          three-mass wheel. Runs repeat revolutions until periodic (the modal wheel's start-up \
          transient decays in 11–23 ms on the rail; `docs/model.md` §8).\n\n",
     );
-    let models = HybridModels::wu_thompson_2002();
+    let models = paper::hybrid_models();
     let bands = hybrid_bands();
-    let fig16 = hybrid_check(&models, &HybridCase::fig16(), &bands)?;
+    let fig16 = hybrid_check(&models, &paper::fig16_case(), &bands)?;
     let (worst, at) = worst_error(&fig16);
     let in_band = |lo: f64, hi: f64| {
         fig16.bands.iter().filter(move |b| {
@@ -399,7 +400,7 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
         verdict(below < 1.0),
     ]);
     text.push_str(&table.render());
-    let grid: Vec<HybridComparison> = HybridCase::fig17_grid()
+    let grid: Vec<HybridComparison> = paper::fig17_grid()
         .iter()
         .map(|c| hybrid_check(&models, c, &bands))
         .collect::<Result<_, _>>()?;
@@ -432,10 +433,11 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
         verdict(overall < 2.0),
         grid_table.render()
     ));
-    figures.push((
-        "fig16_hybrid.svg".into(),
-        hybrid_svg(std::slice::from_ref(&fig16))?,
-    ));
-    figures.push(("fig17_hybrid_grid.svg".into(), grid_svg(&grid)?));
+    let study = |comparisons| HybridStudy {
+        models: models.clone(),
+        comparisons,
+    };
+    figures.push(("fig16_hybrid.svg".into(), hybrid_svg(&study(vec![fig16]))?));
+    figures.push(("fig17_hybrid_grid.svg".into(), grid_svg(&study(grid))?));
     Ok(())
 }

@@ -9,9 +9,6 @@ use crate::contact::elliptic::complete_integrals;
 use crate::error::{Error, Result};
 use crate::units::{require_between, require_positive, Unit};
 
-/// The Hertz constant C_H of the paper [N/m^1.5], section 4.3.
-pub const WU_THOMPSON_HERTZ_CONSTANT: f64 = 93.7e9;
-
 /// The contact spring between wheel and rail.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -24,7 +21,7 @@ impl Default for HertzContact {
     /// C_H = 93.7 GN/m^1.5, section 4.3.
     fn default() -> Self {
         HertzContact {
-            constant: WU_THOMPSON_HERTZ_CONSTANT,
+            constant: crate::paper::HERTZ_CONSTANT,
         }
     }
 }
@@ -118,7 +115,7 @@ impl ContactGeometry {
     /// 94.13 GN/m^1.5 (+0.45 %).
     pub fn wu_thompson_2002() -> Self {
         ContactGeometry {
-            wheel_radius: 0.46,
+            wheel_radius: crate::paper::WHEEL_RADIUS,
             wheel_transverse_radius: f64::INFINITY,
             rail_head_transverse_radius: 0.3,
             youngs_modulus: 210e9,

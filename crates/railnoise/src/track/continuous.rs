@@ -94,23 +94,7 @@ impl TrackParameters {
     /// The track of Table 1 (UIC 60 rail on monobloc concrete sleepers, 350 MN/m pads at
     /// 0.6 m sleeper spacing), Timoshenko rail on pad–sleeper–ballast.
     pub fn table_1() -> Self {
-        TrackParameters {
-            rail_youngs_modulus: 2.1e11,
-            rail_shear_modulus: 0.77e11,
-            rail_density: 7850.0,
-            rail_loss_factor: 0.02,
-            rail_area: 7.69e-3,
-            rail_second_moment_of_area: 30.55e-6,
-            rail_shear_coefficient: 0.4,
-            pad_stiffness: 583e6,
-            pad_loss_factor: 0.25,
-            sleeper_mass: 270.0,
-            ballast_stiffness: 83.3e6,
-            ballast_loss_factor: 1.0,
-            sleeper_spacing: 0.6,
-            beam_theory: BeamTheory::Timoshenko,
-            foundation: Foundation::PadSleeperBallast,
-        }
+        crate::paper::TABLE_1
     }
 
     /// The same track with all loss factors set to zero.

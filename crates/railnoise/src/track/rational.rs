@@ -27,8 +27,8 @@ impl RationalReceptance {
     /// The paper's fit to the Table 1 track, Fig. 6 caption.
     pub fn wu_thompson_2002() -> Self {
         RationalReceptance {
-            numerator: vec![3.28e-6, 1.87e-2, 23.6, 3.97e4],
-            denominator: vec![1.77e3, 1.26e7, 7.87e9, 3.93e12],
+            numerator: crate::paper::FIG6_NUMERATOR.to_vec(),
+            denominator: crate::paper::FIG6_DENOMINATOR.to_vec(),
         }
     }
 

@@ -30,11 +30,11 @@ impl LumpedWheel {
     /// The two-mass wheel of Fig. 7: M_w = 600 kg, m_w = 3 kg, k_w = 5 GN/m and
     /// c_w = 2ζ√(k_w M_w) with ζ = 0.025.
     pub fn two_mass() -> Self {
-        let (unsprung, contact, stiffness, ratio) = (600.0, 3.0, 5e9, 0.025);
+        let w = crate::paper::FIG7_WHEEL;
         LumpedWheel {
-            masses: vec![unsprung, contact],
-            stiffnesses: vec![stiffness],
-            dampings: vec![2.0 * ratio * f64::sqrt(stiffness * unsprung)],
+            masses: vec![w.unsprung_mass, w.contact_mass],
+            stiffnesses: vec![w.stiffness],
+            dampings: vec![2.0 * w.damping_ratio * f64::sqrt(w.stiffness * w.unsprung_mass)],
         }
     }
 
@@ -46,10 +46,26 @@ impl LumpedWheel {
     /// other through k_w1, f = √(k_w1 (1/M_w1 + 1/M_w2))/2π = 1688 Hz, is the lightly damped
     /// resonance of section 5.3, damped only by c_w1 = 0.245 kN·s/m.
     pub fn three_mass() -> Self {
+        let (masses, stiffnesses, dampings) = crate::paper::FIG15_WHEEL;
         LumpedWheel {
-            masses: vec![400.0, 200.0, 3.0],
-            stiffnesses: vec![15e9, 5.92e9],
-            dampings: vec![0.245e3, 54.4e3],
+            masses: masses.to_vec(),
+            stiffnesses: stiffnesses.to_vec(),
+            dampings: dampings.to_vec(),
+        }
+    }
+
+    /// A name for tables and legends: the paper's wheels by their figure, any other chain by
+    /// its number of masses.
+    pub fn name(&self) -> String {
+        if *self == Self::two_mass() {
+            "two-mass wheel (Fig. 7)".to_string()
+        } else if *self == Self::three_mass() {
+            "three-mass wheel (Fig. 15)".to_string()
+        } else {
+            match self.masses.len() {
+                1 => "chain wheel of 1 mass".to_string(),
+                n => format!("chain wheel of {n} masses"),
+            }
         }
     }
 

@@ -1,0 +1,41 @@
+//! The pipeline every front end calls: a [`Case`](crate::scenario::Case) at a speed and load →
+//! its response (section 4) → the spectra of its revolution and the equivalent roughness
+//! (sections 5–6.1) → overall levels and a summary in people's units.
+//!
+//! * [`run_case`] runs one case and returns a [`CaseOutcome`]; [`CaseSummary`] is what
+//!   `summary.json` holds.
+//! * [`sweep`] runs cases over speeds × loads (in parallel with the default `parallel`
+//!   feature), reporting progress through a callback; [`SweepRow`] is a row of `sweep.csv`.
+//! * [`HistoryRows`] chooses which steps of a time history an output keeps.
+//! * [`hybrid_study`] runs the hybrid check of section 5.3 on a scenario's models or the paper's.
+//!
+//! The command-line tool and the Python package are argument parsing, files and plots over
+//! these functions; every number they write comes from here.
+
+mod hybrid;
+mod outcome;
+mod rows;
+mod summary;
+mod sweep;
+
+pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
+pub use outcome::{run_case, run_cases, CaseOutcome, CaseSpectra, OVERALL_BAND_RANGE_HZ};
+pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
+pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
+pub use sweep::{sweep, SweepPoint};
+
+/// `f` over `items`, in order: in parallel with the `parallel` feature, else one by one.
+fn map_in_order<T: Sync, R: Send>(
+    items: &[T],
+    f: impl Fn(&T) -> crate::Result<R> + Sync + Send,
+) -> crate::Result<Vec<R>> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        items.iter().map(f).collect()
+    }
+}

@@ -1,0 +1,101 @@
+//! One case run at one speed: its response, the spectra of its revolution and its overall
+//! levels (sections 4 and 6.1).
+
+use crate::error::{Error, Result};
+use crate::interaction::{stability_limit, ImpactResponse, LinearInteraction};
+use crate::roughness::{ImpactSpectra, OverallLevels, RoughnessBand};
+use crate::scenario::Case;
+use crate::spectrum::Band;
+
+/// The band range of the overall levels [Hz]: section 6.1 compares 20–5000 Hz.
+pub const OVERALL_BAND_RANGE_HZ: [f64; 2] = [20.0, 5000.0];
+
+/// The spectra of one case over one revolution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseSpectra {
+    /// The line spectra of force, input x₀ and equivalent roughness.
+    pub spectra: ImpactSpectra,
+    /// Their one-third-octave levels in the bands asked for.
+    pub bands: Vec<RoughnessBand>,
+    /// Overall levels over the bands within [`OVERALL_BAND_RANGE_HZ`].
+    pub overall: OverallLevels,
+}
+
+impl CaseSpectra {
+    /// The spectra of a response with its time history at speed V [m/s], R_eq through the
+    /// case's own receptances (eq. 10).
+    ///
+    /// # Errors
+    /// A response without a history; a band the history's step does not resolve.
+    pub fn of(case: &Case, speed: f64, response: &ImpactResponse, bands: &[Band]) -> Result<Self> {
+        let history = response
+            .history
+            .as_ref()
+            .ok_or_else(|| Error::Inconsistent {
+                message: "the spectra need the time history of the run".to_string(),
+            })?;
+        let interaction = LinearInteraction::of_system(&case.system)?;
+        let spectra = ImpactSpectra::new(history, speed, case.wheel_radius, &interaction, bands)?;
+        let bands = spectra.band_levels();
+        let in_range: Vec<RoughnessBand> = bands
+            .iter()
+            .copied()
+            .filter(|b| {
+                b.band.nominal >= OVERALL_BAND_RANGE_HZ[0]
+                    && b.band.nominal <= OVERALL_BAND_RANGE_HZ[1]
+            })
+            .collect();
+        Ok(CaseSpectra {
+            overall: OverallLevels::of(&in_range),
+            spectra,
+            bands,
+        })
+    }
+}
+
+/// A case and what came out of running it at one speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseOutcome {
+    /// The case that was run (at the load it was run with).
+    pub case: Case,
+    /// Its speed V [m/s].
+    pub speed: f64,
+    /// The response of the last revolution.
+    pub response: ImpactResponse,
+    /// The RK4 stability limit with the contact linearised at the peak force [s].
+    pub stability_limit: f64,
+    /// The spectra of the revolution.
+    pub spectra: CaseSpectra,
+}
+
+/// Runs a case at a speed [m/s] with its own options and computes its spectra in `bands`.
+///
+/// # Errors
+/// As for [`Case::run`] and [`CaseSpectra::of`].
+pub fn run_case(case: &Case, speed: f64, bands: &[Band]) -> Result<CaseOutcome> {
+    let response = case.run(speed)?;
+    let peak = response.summary.peak_force.max(case.system.static_load);
+    let stability_limit = stability_limit(&case.system, peak)?.limit;
+    let spectra = CaseSpectra::of(case, speed, &response, bands)?;
+    Ok(CaseOutcome {
+        case: case.clone(),
+        speed,
+        response,
+        stability_limit,
+        spectra,
+    })
+}
+
+/// Runs every case at its scenario speed (in parallel with the `parallel` feature), in order.
+///
+/// # Errors
+/// A case without a speed (`speed_kmh` missing); the first failing case.
+pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
+    let one = |case: &Case| {
+        let speed = case.speed.ok_or_else(|| Error::Inconsistent {
+            message: "speed_kmh is required to run a scenario's cases".to_string(),
+        })?;
+        run_case(case, speed, bands)
+    };
+    super::map_in_order(cases, one)
+}

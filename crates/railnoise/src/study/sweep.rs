@@ -1,0 +1,96 @@
+//! A sweep: every case over a grid of speeds and loads, each with the spectra of its
+//! revolution (Fig. 13 and the levels of section 6.1).
+
+use crate::error::Result;
+use crate::interaction::{ImpactSummary, SimulationOptions, Simulator};
+use crate::scenario::Case;
+use crate::spectrum::Band;
+use crate::study::CaseSpectra;
+use crate::units::KN;
+
+/// One point of a sweep: a case at one speed and load.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPoint {
+    /// The case's label.
+    pub defect: String,
+    /// Train speed [km/h], as asked.
+    pub speed_kmh: f64,
+    /// Static wheel load [kN], as asked.
+    pub load_kn: f64,
+    /// The impact summary of the last revolution.
+    pub summary: ImpactSummary,
+    /// The RK4 step used [s].
+    pub time_step: f64,
+    /// Revolutions integrated.
+    pub revolutions: usize,
+    /// The spectra of the last revolution.
+    pub spectra: CaseSpectra,
+}
+
+/// Runs every case at every load [kN] and speed [km/h], in the order case × load × speed, and
+/// calls `progress` once per point done (from any thread).
+///
+/// Each case keeps its own `[simulation]` settings (step, revolutions); the history of the
+/// last revolution is always recorded, since the spectra need every step. What does not
+/// depend on the speed (the automatic step, the modal bounds) is prepared once per case and
+/// load.
+///
+/// # Errors
+/// An invalid load; the first failing point.
+pub fn sweep(
+    cases: &[Case],
+    speeds_kmh: &[f64],
+    loads_kn: &[f64],
+    bands: &[Band],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>> {
+    let mut prepared = Vec::with_capacity(cases.len() * loads_kn.len());
+    for case in cases {
+        for &load_kn in loads_kn {
+            let loaded = case.with_load(load_kn * KN)?;
+            let options = SimulationOptions {
+                record_history: true,
+                stop_when_settled: false,
+                ..case.options.clone()
+            };
+            let simulator = Simulator::new(loaded.system.clone(), options)?;
+            prepared.push((loaded, load_kn, simulator));
+        }
+    }
+    let points: Vec<(&Case, &Simulator, f64, f64)> = prepared
+        .iter()
+        .flat_map(|(case, load_kn, simulator)| {
+            speeds_kmh
+                .iter()
+                .map(move |&speed_kmh| (case, simulator, *load_kn, speed_kmh))
+        })
+        .collect();
+    let one = |&(case, simulator, load_kn, speed_kmh): &(&Case, &Simulator, f64, f64)| {
+        let point = run_point(case, simulator, load_kn, speed_kmh, bands);
+        progress();
+        point
+    };
+    super::map_in_order(&points, one)
+}
+
+fn run_point(
+    case: &Case,
+    simulator: &Simulator,
+    load_kn: f64,
+    speed_kmh: f64,
+    bands: &[Band],
+) -> Result<SweepPoint> {
+    // Divided, not multiplied by 1/3.6: the speeds of a sweep and of `run` agree to the bit.
+    let speed = speed_kmh / 3.6;
+    let response = simulator.run(&case.trajectory, speed)?;
+    let spectra = CaseSpectra::of(case, speed, &response, bands)?;
+    Ok(SweepPoint {
+        defect: case.label.clone(),
+        speed_kmh,
+        load_kn,
+        summary: response.summary,
+        time_step: response.time_step,
+        revolutions: response.revolutions,
+        spectra,
+    })
+}
