@@ -1,7 +1,7 @@
 //! `railnoise`: impact forces from railway wheel flats, from a scenario file.
 //!
 //! A thin layer over the `railnoise` library: it reads scenario files, runs the model, prints
-//! tables and writes CSV, JSON and SVG. Exit codes: 0 success, 1 bad input, 2 internal failure.
+//! tables and writes CSV, JSON, SVG and PNG. Exit codes: 0 success, 1 bad input, 2 internal failure.
 
 mod grid;
 mod hybrid_check;
@@ -78,7 +78,7 @@ enum Command {
     Track {
         /// Scenario file (TOML) whose [track] to show; omit it for the Table 1 track.
         scenario: Option<PathBuf>,
-        /// Directory for track_receptance.csv, track_fit.json and track_receptance.svg.
+        /// Directory for track_receptance.csv, track_fit.json and track_receptance.svg/.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -89,7 +89,7 @@ enum Command {
     Wheel {
         /// Scenario file (TOML); omit it for the paper's wheels and the preset.
         scenario: Option<PathBuf>,
-        /// Directory for wheel_receptance.csv and wheel_receptance.svg.
+        /// Directory for wheel_receptance.csv, wheel_receptance.svg and wheel_receptance.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -100,7 +100,9 @@ enum Command {
     WheelModes {
         /// Scenario file (TOML) whose [modal_wheel] to solve; omit it for the preset.
         scenario: Option<PathBuf>,
-        /// Directory for modes.csv, modes.json, wheel_receptance.csv and the plots.
+        /// Directory for modes.csv, modes.json, modal_wheel_receptance.csv and the plots
+        /// (each as .svg and .png): wheel_mesh (not for modes read from a file),
+        /// wheel_mode_frequencies and modal_wheel_receptance.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },

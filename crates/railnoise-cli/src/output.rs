@@ -10,6 +10,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
+use crate::plot::Figure;
+use crate::InputError;
+
 /// Files to write, in memory until [`Outputs::write`].
 #[derive(Debug, Default)]
 pub struct Outputs {
@@ -22,8 +25,24 @@ impl Outputs {
         self.files.push((name.to_string(), contents.into()));
     }
 
+    /// Adds a figure as `<stem>.svg` and `<stem>.png`.
+    pub fn add_figure(&mut self, stem: &str, figure: Figure) {
+        self.add(&format!("{stem}.svg"), figure.svg);
+        self.add(&format!("{stem}.png"), figure.png);
+    }
+
     /// Writes every file into `directory` (created if needed) and returns their paths.
+    ///
+    /// A `directory` that exists but is not a directory is the user's mistake, an
+    /// [`InputError`].
     pub fn write(self, directory: &Path) -> Result<Vec<PathBuf>> {
+        if directory.exists() && !directory.is_dir() {
+            return Err(InputError(format!(
+                "the output directory {} is not a directory",
+                directory.display()
+            ))
+            .into());
+        }
         fs::create_dir_all(directory)
             .with_context(|| format!("creating the output directory {}", directory.display()))?;
         let mut written = Vec::new();

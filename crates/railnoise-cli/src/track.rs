@@ -11,7 +11,7 @@ use serde_json::{json, Value};
 
 use crate::load::load_scenario;
 use crate::output::Outputs;
-use crate::plot::{receptance_svg as receptance_svg_plot, ReceptanceCurve, Stroke};
+use crate::plot::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 use crate::say;
 
 /// Frequencies of the outputs: 10 Hz to 10 kHz, 100 per decade.
@@ -69,7 +69,7 @@ pub fn track(scenario: Option<&Path>, out: &Path) -> Result<()> {
         "track_fit.json",
         serde_json::to_string_pretty(&fit_json(&case))? + "\n",
     );
-    outputs.add("track_receptance.svg", receptance_svg(&case)?);
+    outputs.add_figure("track_receptance", receptance_plot(&case)?);
     let written = outputs.write(out)?;
     say(report(&case));
     for path in written {
@@ -195,7 +195,7 @@ fn report(case: &TrackCase) -> String {
     text
 }
 
-fn receptance_svg(case: &TrackCase) -> Result<String> {
+fn receptance_plot(case: &TrackCase) -> Result<Figure> {
     let f = frequencies();
     let mut curves = vec![ReceptanceCurve {
         label: case.fit_label.to_string(),
@@ -215,5 +215,5 @@ fn receptance_svg(case: &TrackCase) -> Result<String> {
             },
         );
     }
-    receptance_svg_plot("Track point receptance (Fig. 6)", &f, &curves, true)
+    receptance_figure("Track point receptance (Fig. 6)", &f, &curves, true)
 }

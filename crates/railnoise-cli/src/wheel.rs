@@ -57,7 +57,7 @@ pub fn wheel(scenario: Option<&Path>, out: &Path) -> Result<()> {
     curves.extend(modal_wheel_curves(&modal).into_iter().take(1));
     let mut outputs = Outputs::default();
     outputs.add("wheel_receptance.csv", receptance_csv(&curves)?);
-    outputs.add("wheel_receptance.svg", receptance_plot(&curves)?);
+    outputs.add_figure("wheel_receptance", receptance_plot(&curves)?);
     let written = outputs.write(out)?;
     say(format!(
         "receptances of {} wheel models ({source})",

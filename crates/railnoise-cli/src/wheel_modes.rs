@@ -10,9 +10,9 @@ use railnoise::wheel::modal::{ModalWheel, ModeFamily};
 
 use crate::load::load_scenario;
 use crate::output::Outputs;
-use crate::plot::{render_svg, Panel, Series};
+use crate::plot::{render, Figure, Panel, Series};
 use crate::say;
-use crate::section_plot::mesh_svg;
+use crate::section_plot::mesh_figure;
 use crate::wheel_receptance::{modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot};
 
 /// The paper's wheel radius, for a run without a scenario [m].
@@ -51,15 +51,16 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
     let mut outputs = Outputs::default();
     outputs.add("modes.csv", modes_csv(&wheel)?);
     outputs.add("modes.json", wheel.to_json()? + "\n");
-    outputs.add("wheel_mode_frequencies.svg", frequencies_svg(&wheel)?);
+    outputs.add_figure("wheel_mode_frequencies", frequencies_plot(&wheel)?);
     let mut curves = modal_wheel_curves(&wheel);
     curves.extend(paper_wheels());
-    outputs.add("wheel_receptance.csv", receptance_csv(&curves)?);
-    outputs.add("wheel_receptance.svg", receptance_plot(&curves)?);
+    // Not `wheel_receptance`: `railnoise wheel` writes that name with other columns.
+    outputs.add("modal_wheel_receptance.csv", receptance_csv(&curves)?);
+    outputs.add_figure("modal_wheel_receptance", receptance_plot(&curves)?);
     if let Some(mesh) = &mesh {
-        outputs.add(
-            "wheel_mesh.svg",
-            mesh_svg(mesh, &format!("{source}: {} elements", mesh.elements.len()))?,
+        outputs.add_figure(
+            "wheel_mesh",
+            mesh_figure(mesh, &format!("{source}: {} elements", mesh.elements.len()))?,
         );
     }
     let written = outputs.write(out)?;
@@ -158,7 +159,7 @@ fn mode_table(wheel: &ModalWheel) -> String {
     text.trim_end().to_string()
 }
 
-fn frequencies_svg(wheel: &ModalWheel) -> Result<String> {
+fn frequencies_plot(wheel: &ModalWheel) -> Result<Figure> {
     let series = [
         ModeFamily::Axial,
         ModeFamily::Radial,
@@ -181,5 +182,5 @@ fn frequencies_svg(wheel: &ModalWheel) -> Result<String> {
         log_x: false,
         series,
     };
-    render_svg(&[panel], 800, 460)
+    render(&[panel], 800, 460)
 }

@@ -9,7 +9,7 @@ use railnoise::spectrum::log_spaced;
 use railnoise::wheel::modal::{ContactDirection, ModalWheel};
 use railnoise::wheel::LumpedWheel;
 
-use crate::plot::{receptance_svg, ReceptanceCurve, Stroke};
+use crate::plot::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 
 /// One wheel receptance to tabulate and draw.
 pub struct WheelCurve<'a> {
@@ -89,7 +89,7 @@ pub fn receptance_csv(curves: &[WheelCurve]) -> Result<Vec<u8>> {
 }
 
 /// Magnitude and phase against log frequency, like Fig. 8.
-pub fn receptance_plot(curves: &[WheelCurve]) -> Result<String> {
+pub fn receptance_plot(curves: &[WheelCurve]) -> Result<Figure> {
     let f = frequencies();
     let drawn: Vec<ReceptanceCurve> = curves
         .iter()
@@ -99,7 +99,7 @@ pub fn receptance_plot(curves: &[WheelCurve]) -> Result<String> {
             stroke: c.stroke,
         })
         .collect();
-    receptance_svg(
+    receptance_figure(
         "Wheel receptance at the contact point (Fig. 8)",
         &f,
         &drawn,

@@ -38,7 +38,28 @@ fn track_with_no_scenario_writes_the_table_1_fit() {
     .unwrap();
     assert_eq!(fit["denominator_si"].as_array().unwrap().len(), 4);
     assert!(fit["against_exact"]["max_error_db"].as_f64().unwrap() < 3.0);
-    assert!(dir.path().join("out/track_receptance.svg").exists());
+    for file in ["track_receptance.svg", "track_receptance.png"] {
+        assert!(dir.path().join("out").join(file).exists(), "{file}");
+    }
+}
+
+#[test]
+fn an_out_path_naming_a_file_is_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("taken"), "not a directory").unwrap();
+    let output = railnoise(&["track", "--out", "taken"], dir.path());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "stderr: {stderr}");
+    assert!(
+        stderr.contains("taken") && stderr.contains("not a directory"),
+        "{stderr}"
+    );
+    let files: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(files.len(), 1, "something was written: {files:?}");
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("taken")).unwrap(),
+        "not a directory"
+    );
 }
 
 /// The reference scenario with a physical track carrying `keys`.
@@ -138,9 +159,12 @@ fn wheel_modes_of_the_preset_and_their_round_trip() {
     for file in [
         "modes.json",
         "wheel_mesh.svg",
+        "wheel_mesh.png",
         "wheel_mode_frequencies.svg",
-        "wheel_receptance.svg",
-        "wheel_receptance.csv",
+        "wheel_mode_frequencies.png",
+        "modal_wheel_receptance.svg",
+        "modal_wheel_receptance.png",
+        "modal_wheel_receptance.csv",
     ] {
         assert!(dir.path().join("a").join(file).exists(), "{file}");
     }
@@ -158,7 +182,8 @@ fn wheel_modes_of_the_preset_and_their_round_trip() {
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    for file in ["modes.csv", "wheel_receptance.csv"] {
+    assert!(!dir.path().join("a/wheel_receptance.csv").exists());
+    for file in ["modes.csv", "modal_wheel_receptance.csv"] {
         let a = std::fs::read_to_string(dir.path().join("a").join(file)).unwrap();
         let b = std::fs::read_to_string(dir.path().join("b").join(file)).unwrap();
         assert_eq!(a, b, "{file}");
@@ -204,7 +229,9 @@ fn wheel_writes_the_fig_8_receptances() {
         .next()
         .unwrap()
         .contains("finite_element_radial_abs_m_per_n"));
-    assert!(dir.path().join("out/wheel_receptance.svg").exists());
+    for file in ["wheel_receptance.svg", "wheel_receptance.png"] {
+        assert!(dir.path().join("out").join(file).exists(), "{file}");
+    }
 }
 
 #[test]
