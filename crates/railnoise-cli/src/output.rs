@@ -73,3 +73,39 @@ fn write_atomically(path: &Path, contents: &[u8]) -> Result<()> {
     }
     result.with_context(|| format!("writing {}", path.display()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_figure_is_written_as_svg_and_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut outputs = Outputs::default();
+        outputs.add_figure(
+            "plot",
+            Figure {
+                svg: "<svg/>".into(),
+                png: vec![1, 2, 3],
+            },
+        );
+        let written = outputs.write(dir.path()).unwrap();
+        assert_eq!(
+            written,
+            [dir.path().join("plot.svg"), dir.path().join("plot.png")]
+        );
+        assert_eq!(fs::read(dir.path().join("plot.png")).unwrap(), [1, 2, 3]);
+    }
+
+    #[test]
+    fn a_file_in_place_of_the_directory_is_an_input_error() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("file");
+        fs::write(&file, "x").unwrap();
+        let mut outputs = Outputs::default();
+        outputs.add("a.csv", "1");
+        let error = outputs.write(&file).unwrap_err();
+        assert!(error.is::<InputError>(), "{error:#}");
+        assert!(error.to_string().contains(&file.display().to_string()));
+    }
+}
