@@ -454,7 +454,7 @@ impl Drawing for Stacked<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
         register_font();
         root.fill(&WHITE).map_err(plot_error)?;
-        let layout = legend_layout(self.panels, self.width)?;
+        let layout = legend_layout(self.panels, self.width, self.panel_height)?;
         let areas = root.split_evenly((self.panels.len().max(1), 1));
         for (i, (area, panel)) in areas.iter().zip(self.panels).enumerate() {
             let (chart_area, legend_area) = area.split_horizontally(layout.chart_width);
@@ -480,11 +480,13 @@ const GAP: i32 = 8;
 /// Distance from the panel's top to the legend's, level with the plotting area [px].
 const LEGEND_TOP: i32 = 44;
 
-/// One legend entry: its series' look and its label, wrapped into lines.
+/// One legend entry: its series' look, its label wrapped into lines, and where it goes.
 #[derive(Debug, Clone)]
 struct Entry {
     look: Look,
     lines: Vec<String>,
+    /// Offset of its top-left corner from the legend frame's [px].
+    at: (i32, i32),
 }
 
 /// Where the legend goes: charts take `chart_width` pixels on the left, legends the rest.
@@ -521,12 +523,11 @@ fn wrap(label: &str, limit: u32) -> Result<Vec<String>> {
     Ok(lines)
 }
 
-/// The legend column, wide enough for the widest label line, labels wrapped at 30 % of the
-/// figure's width so that the charts keep most of it.
-fn legend_layout(panels: &[Panel], width: u32) -> Result<LegendLayout> {
-    let limit = width * 3 / 10;
+/// Legend entries of each panel (series with a label), wrapped at `limit` pixels, not yet
+/// placed; and the widest line.
+fn legend_entries(panels: &[Panel], limit: u32) -> Result<(Vec<Vec<Entry>>, u32)> {
     let mut entries = Vec::new();
-    let mut text = 0;
+    let mut widest = 0;
     for panel in panels {
         let mut panel_entries = Vec::new();
         for (i, series) in panel.series.iter().enumerate() {
@@ -536,23 +537,68 @@ fn legend_layout(panels: &[Panel], width: u32) -> Result<LegendLayout> {
             }
             let lines = wrap(&series.label, limit)?;
             for line in &lines {
-                text = text.max(text_width(line)?);
+                widest = widest.max(text_width(line)?);
             }
-            panel_entries.push(Entry { look, lines });
+            panel_entries.push(Entry {
+                look,
+                lines,
+                at: (0, 0),
+            });
         }
         entries.push(panel_entries);
     }
-    let legend = if text == 0 {
+    Ok((entries, widest))
+}
+
+/// Places entries top to bottom, starting a new column where one would pass `height`; returns
+/// the number of columns used.
+fn place(entries: &mut [Entry], column_width: i32, height: i32) -> usize {
+    let (mut column, mut y) = (0, GAP);
+    for entry in entries.iter_mut() {
+        let tall = entry.lines.len() as i32 * LEGEND_LINE + 4;
+        if y > GAP && y + tall > height {
+            (column, y) = (column + 1, GAP);
+        }
+        entry.at = (GAP + column * column_width, y);
+        y += tall;
+    }
+    if entries.is_empty() {
         0
     } else {
-        // Margin, frame padding, sample, gap, text, frame padding, margin; the text measure
-        // is of the outline, so leave a little for anti-aliasing and hinting.
-        text + text / 20 + (SAMPLE + 5 * GAP) as u32
-    };
-    Ok(LegendLayout {
-        chart_width: width.saturating_sub(legend).max(width / 2),
-        entries,
-    })
+        column as usize + 1
+    }
+}
+
+/// The legend column, wide enough for the widest label line, labels wrapped at 30 % of the
+/// figure's width so that the charts keep most of it. A legend taller than its panel is set
+/// in more columns, with narrower wrapping.
+fn legend_layout(panels: &[Panel], width: u32, panel_height: u32) -> Result<LegendLayout> {
+    let height = panel_height as i32 - LEGEND_TOP - 2 * GAP;
+    let mut best = None;
+    for columns in 1..=3 {
+        let (mut entries, widest) = legend_entries(panels, width * 3 / 10 / columns)?;
+        // The text measure is of the outlines: leave a little for anti-aliasing and hinting.
+        let column_width = (widest + widest / 20) as i32 + SAMPLE + 2 * GAP;
+        let used = entries
+            .iter_mut()
+            .map(|e| place(e, column_width, height))
+            .max()
+            .unwrap_or(0);
+        let legend = if widest == 0 {
+            0
+        } else {
+            // Margin and frame padding on the left, columns, margin on the right.
+            (3 * GAP + used as i32 * column_width) as u32
+        };
+        best = Some(LegendLayout {
+            chart_width: width.saturating_sub(legend).max(width / 2),
+            entries,
+        });
+        if used <= columns as usize {
+            break;
+        }
+    }
+    Ok(best.expect("at least one layout is tried"))
 }
 
 /// Draws the entries from the top left of `area`, inside a thin frame.
@@ -562,27 +608,27 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &[Ent
     }
     let font = ("sans-serif", LEGEND_FONT).into_font().color(&BLACK);
     let (width, _) = area.dim_in_pixel();
-    let lines: i32 = entries.iter().map(|e| e.lines.len() as i32).sum();
-    let bottom = LEGEND_TOP + 2 * GAP + lines * LEGEND_LINE + (entries.len() as i32 - 1) * 4;
+    let bottom = entries
+        .iter()
+        .map(|e| e.at.1 + e.lines.len() as i32 * LEGEND_LINE)
+        .max()
+        .unwrap_or(0);
     area.draw(&Rectangle::new(
-        [(GAP, LEGEND_TOP), (width as i32 - GAP, bottom)],
+        [
+            (GAP, LEGEND_TOP),
+            (width as i32 - GAP, LEGEND_TOP + bottom + GAP),
+        ],
         ShapeStyle::from(&RGBColor(190, 190, 190)).stroke_width(1),
     ))
     .map_err(plot_error)?;
-    let mut y = LEGEND_TOP + GAP;
     for entry in entries {
-        let middle = y + LEGEND_LINE / 2;
-        draw_sample(area, entry.look, (2 * GAP, middle))?;
+        let (x, mut y) = (GAP + entry.at.0, LEGEND_TOP + entry.at.1);
+        draw_sample(area, entry.look, (x, y + LEGEND_LINE / 2))?;
         for line in &entry.lines {
-            area.draw(&Text::new(
-                line.clone(),
-                (2 * GAP + SAMPLE + GAP, y + 2),
-                font.clone(),
-            ))
-            .map_err(plot_error)?;
+            let text = Text::new(line.clone(), (x + SAMPLE + GAP, y + 2), font.clone());
+            area.draw(&text).map_err(plot_error)?;
             y += LEGEND_LINE;
         }
-        y += 4;
     }
     Ok(())
 }
@@ -886,7 +932,7 @@ mod tests {
             ],
         )];
         let width = 800;
-        let layout = legend_layout(&panels, width).unwrap();
+        let layout = legend_layout(&panels, width, 400).unwrap();
         let chart_right = layout.chart_width as f64;
         assert!(chart_right < f64::from(width) && chart_right >= f64::from(width / 2));
         let svg = render_svg(&panels, width, 400).unwrap();
@@ -914,10 +960,36 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_legend_taller_than_its_panel_takes_more_columns() {
+        let (x, y) = ramp();
+        let series: Vec<Series> = (0..14)
+            .map(|k| Series::solid(format!("case {k}"), x.clone(), y.clone()))
+            .collect();
+        let panels = [panel(false, series)];
+        let layout = legend_layout(&panels, 900, 200).unwrap();
+        let columns: std::collections::BTreeSet<i32> =
+            layout.entries[0].iter().map(|e| e.at.0).collect();
+        assert!(columns.len() > 1, "{columns:?}");
+        let svg = render_svg(&panels, 900, 200).unwrap();
+        for (tag, content) in texts(&svg) {
+            if content.starts_with("case ") {
+                let left = attribute(&tag, "x").unwrap();
+                let y = attribute(&tag, "y").unwrap();
+                assert!(left > f64::from(layout.chart_width), "{content}");
+                assert!(left + f64::from(text_width(&content).unwrap()) < 900.0);
+                assert!(
+                    y + f64::from(LEGEND_LINE) < 200.0,
+                    "{content} below the panel"
+                );
+            }
+        }
+    }
+
     /// The pieces of the legend sample of the only series, in black.
     fn legend_sample(series: Series) -> Vec<Vec<i32>> {
         let panels = [panel(false, vec![series])];
-        let chart_right = legend_layout(&panels, 600).unwrap().chart_width as i32;
+        let chart_right = legend_layout(&panels, 600, 300).unwrap().chart_width as i32;
         let svg = render_svg(&panels, 600, 300).unwrap();
         polylines(&svg, "#000000")
             .into_iter()
