@@ -97,12 +97,14 @@ enum Command {
     ///
     /// With no scenario, the UIC 920 mm freight-wheel preset: every mode below 6 kHz for
     /// n = 0 … 10, bore fixed.
+    ///
+    /// Writes modes.csv, modes.json, modal_wheel_receptance.csv, modal_wheel_receptance.svg,
+    /// modal_wheel_receptance.png, wheel_mode_frequencies.svg, wheel_mode_frequencies.png,
+    /// wheel_mesh.svg and wheel_mesh.png (no mesh for modes read from a modes_file).
     WheelModes {
         /// Scenario file (TOML) whose [modal_wheel] to solve; omit it for the preset.
         scenario: Option<PathBuf>,
-        /// Directory for modes.csv, modes.json, modal_wheel_receptance.csv and the plots
-        /// (each as .svg and .png): wheel_mesh (not for modes read from a file),
-        /// wheel_mode_frequencies and modal_wheel_receptance.
+        /// Directory for the files listed above.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },

@@ -145,6 +145,8 @@ fn a_physical_track_runs_and_reports_its_fit() {
 #[test]
 fn wheel_modes_of_the_preset_and_their_round_trip() {
     let dir = tempfile::tempdir().unwrap();
+    let help = railnoise(&["wheel-modes", "--help"], dir.path());
+    let help = String::from_utf8_lossy(&help.stdout).into_owned();
     let output = railnoise(&["wheel-modes", "--out", "a"], dir.path());
     assert!(
         output.status.success(),
@@ -167,7 +169,9 @@ fn wheel_modes_of_the_preset_and_their_round_trip() {
         "modal_wheel_receptance.csv",
     ] {
         assert!(dir.path().join("a").join(file).exists(), "{file}");
+        assert!(help.contains(file), "--help does not name {file}");
     }
+    assert!(help.contains("modes.csv"));
     // Modes brought back from the JSON give the same tables.
     std::fs::copy(
         dir.path().join("a/modes.json"),
