@@ -229,7 +229,7 @@ const DASHED_CYCLE: [&[u32]; 4] = [&[8, 5], &[16, 6], &[8, 3, 2, 3, 2, 3], &[4, 
 /// Series with at most this many points get markers as well as their line.
 const FEW_POINTS: usize = 3;
 
-/// Marker shapes, one per pass through the palette.
+/// Marker shapes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Marker {
     Circle,
@@ -258,7 +258,9 @@ impl Look {
     fn of(index: usize, stroke: Stroke, points: usize) -> Look {
         let color = PALETTE[index % PALETTE.len()];
         let pass = index / PALETTE.len();
-        let shape = MARKERS[pass % MARKERS.len()];
+        // Shapes change with every series, for readers without colour, and shift by one
+        // each pass so that a colour never comes back with the same shape.
+        let shape = MARKERS[(index + pass) % MARKERS.len()];
         let few = (points <= FEW_POINTS).then_some(shape);
         match stroke {
             Stroke::Solid => Look {
@@ -601,6 +603,19 @@ fn legend_layout(panels: &[Panel], width: u32, panel_height: u32) -> Result<Lege
     Ok(best.expect("at least one layout is tried"))
 }
 
+/// The right edge of a legend's frame: the column is as wide as the figure's widest legend,
+/// the frame fits its own entries.
+fn frame_right(entries: &[Entry]) -> Result<i32> {
+    let mut right = 0;
+    for entry in entries {
+        for line in &entry.lines {
+            let text = text_width(line)? as i32;
+            right = right.max(entry.at.0 + SAMPLE + GAP + text + text / 20);
+        }
+    }
+    Ok(2 * GAP + right)
+}
+
 /// Draws the entries from the top left of `area`, inside a thin frame.
 fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &[Entry]) -> Result<()> {
     if entries.is_empty() {
@@ -613,11 +628,9 @@ fn draw_legend<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, entries: &[Ent
         .map(|e| e.at.1 + e.lines.len() as i32 * LEGEND_LINE)
         .max()
         .unwrap_or(0);
+    let right = frame_right(entries)?.min(width as i32 - GAP);
     area.draw(&Rectangle::new(
-        [
-            (GAP, LEGEND_TOP),
-            (width as i32 - GAP, LEGEND_TOP + bottom + GAP),
-        ],
+        [(GAP, LEGEND_TOP), (right, LEGEND_TOP + bottom + GAP)],
         ShapeStyle::from(&RGBColor(190, 190, 190)).stroke_width(1),
     ))
     .map_err(plot_error)?;
