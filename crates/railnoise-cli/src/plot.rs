@@ -224,6 +224,7 @@ const PALETTE: [RGBColor; 8] = [
 /// Dash patterns [px, alternately drawn and blank]; empty is a continuous line. Each pass
 /// through the palette takes the next pattern, so that no two series of a panel look alike.
 const SOLID_CYCLE: [&[u32]; 4] = [&[], &[10, 4, 2, 4], &[2, 3], &[16, 4, 2, 4, 2, 4]];
+/// The same for dashed series: their own patterns, dashed from the first pass on.
 const DASHED_CYCLE: [&[u32]; 4] = [&[8, 5], &[16, 6], &[8, 3, 2, 3, 2, 3], &[4, 4]];
 
 /// Series with at most this many points get markers as well as their line.
@@ -703,8 +704,8 @@ fn finite_points(panel: &Panel, series: &Series) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Number of tick labels asked of plotters on each axis.
-const TICKS: usize = 10;
+/// Number of tick labels asked of plotters on each axis; [`linear_ticks`] reckons with it.
+pub const TICKS: usize = 10;
 
 /// The spacing plotters will choose between the ticks of a linear axis.
 fn tick_step(low: f64, high: f64) -> f64 {
@@ -738,6 +739,12 @@ pub fn format_tick(value: f64, step: f64) -> String {
     }
 }
 
+/// Tick labels of a linear axis over `low..high`, with the decimals its tick spacing needs.
+pub fn linear_ticks(low: f64, high: f64) -> impl Fn(&f64) -> String {
+    let step = tick_step(low, high);
+    move |v: &f64| format_tick(*v, step)
+}
+
 /// A log axis's tick label: "10", "100", "1000", "0.1"; from 100 000 up, "1e5".
 pub fn format_log_tick(value: f64) -> String {
     if value >= 1e5 {
@@ -766,8 +773,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
     );
     let (y_low, y_high) =
         padded_range(panel.series.iter().flat_map(|s| s.y.iter().copied()), false);
-    let y_step = tick_step(y_low, y_high);
-    let y_format = move |v: &f64| format_tick(*v, y_step);
+    let y_format = linear_ticks(y_low, y_high);
     if panel.log_x {
         let x_format = |v: &f64| format_log_tick(*v);
         let axes = Axes {
@@ -778,8 +784,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
         };
         draw_with_axis(area, panel, axes)
     } else {
-        let x_step = tick_step(x_low, x_high);
-        let x_format = move |v: &f64| format_tick(*v, x_step);
+        let x_format = linear_ticks(x_low, x_high);
         let axes = Axes {
             x: x_low..x_high,
             y: y_low..y_high,

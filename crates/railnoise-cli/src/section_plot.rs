@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use railnoise::wheel::fe::Mesh;
 
-use crate::plot::{figure, format_tick, Drawing, Figure};
+use crate::plot::{figure, linear_ticks, Drawing, Figure, TICKS};
 
 /// Boundary of a nine-node element: corners 0–3 with the mid-side nodes 4–7 between them.
 const OUTLINE: [usize; 9] = [0, 4, 1, 5, 2, 6, 3, 7, 0];
@@ -75,13 +75,18 @@ impl Drawing for MeshPlot<'_> {
             .y_label_area_size(70)
             .build_cartesian_2d(self.z.0..self.z.1, self.r.0..self.r.1)
             .map_err(mesh_error)?;
-        let format = |v: &f64| format_tick(*v, 1.0);
+        let (z_ticks, r_ticks) = (
+            linear_ticks(self.z.0, self.z.1),
+            linear_ticks(self.r.0, self.r.1),
+        );
         chart
             .configure_mesh()
             .x_desc("axial position z [mm]")
             .y_desc("radius r [mm]")
-            .x_label_formatter(&format)
-            .y_label_formatter(&format)
+            .x_labels(TICKS)
+            .y_labels(TICKS)
+            .x_label_formatter(&z_ticks)
+            .y_label_formatter(&r_ticks)
             .label_style(("sans-serif", 12))
             .disable_mesh()
             .draw()
