@@ -1,7 +1,7 @@
 //! `railnoise`: impact forces from railway wheel flats, from a scenario file.
 //!
 //! A thin layer over the `railnoise` library: it reads scenario files, runs the model, prints
-//! tables and writes CSV, JSON and SVG. Exit codes: 0 success, 1 bad input, 2 internal failure.
+//! tables and writes CSV, JSON, SVG and PNG. Exit codes: 0 success, 1 bad input, 2 internal failure.
 
 mod grid;
 mod hybrid_check;
@@ -85,7 +85,7 @@ enum Command {
     Track {
         /// Scenario file (TOML) whose [track] to show; omit it for the Table 1 track.
         scenario: Option<PathBuf>,
-        /// Directory for track_receptance.csv, track_fit.json and track_receptance.svg.
+        /// Directory for track_receptance.csv, track_fit.json and track_receptance.svg/.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -96,7 +96,7 @@ enum Command {
     Wheel {
         /// Scenario file (TOML); omit it for the paper's wheels and the preset.
         scenario: Option<PathBuf>,
-        /// Directory for wheel_receptance.csv and wheel_receptance.svg.
+        /// Directory for wheel_receptance.csv, wheel_receptance.svg and wheel_receptance.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -104,10 +104,14 @@ enum Command {
     ///
     /// With no scenario, the UIC 920 mm freight-wheel preset: every mode below 6 kHz for
     /// n = 0 … 10, bore fixed.
+    ///
+    /// Writes modes.csv, modes.json, modal_wheel_receptance.csv, modal_wheel_receptance.svg,
+    /// modal_wheel_receptance.png, wheel_mode_frequencies.svg, wheel_mode_frequencies.png,
+    /// wheel_mesh.svg and wheel_mesh.png (no mesh for modes read from a modes_file).
     WheelModes {
         /// Scenario file (TOML) whose [modal_wheel] to solve; omit it for the preset.
         scenario: Option<PathBuf>,
-        /// Directory for modes.csv, modes.json, wheel_receptance.csv and the plots.
+        /// Directory for the files listed above.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
