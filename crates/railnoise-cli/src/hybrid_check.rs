@@ -11,7 +11,7 @@ use railnoise::study::{hybrid_case_of, hybrid_models_of, hybrid_study, HybridStu
 
 use crate::load::load;
 use crate::output::Outputs;
-use crate::plot::{render_svg, Panel, Series};
+use crate::plot::{render, Figure, Panel, Series};
 use crate::say;
 use crate::spectra::cell;
 use crate::InputError;
@@ -56,13 +56,13 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
     let study = hybrid_study(models, &cases, &|| progress.inc(1))?;
     progress.finish_and_clear();
     let mut outputs = Outputs::default();
-    let (stem, svg) = if grid {
-        ("hybrid_grid", grid_svg(&study)?)
+    let (stem, plot) = if grid {
+        ("hybrid_grid", grid_plot(&study)?)
     } else {
-        ("hybrid", hybrid_svg(&study)?)
+        ("hybrid", hybrid_plot(&study)?)
     };
     outputs.add(&format!("{stem}.csv"), hybrid_csv(&study.comparisons)?);
-    outputs.add(&format!("{stem}.svg"), svg);
+    outputs.add_figure(stem, plot);
     let written = outputs.write(out)?;
     say(format!(
         "{} against {} (direct integration)",
@@ -141,7 +141,7 @@ fn curve(
 }
 
 /// Wheel velocity at the contact by the three routes, one panel per case (Fig. 16).
-pub(crate) fn hybrid_svg(study: &HybridStudy) -> Result<String> {
+pub(crate) fn hybrid_plot(study: &HybridStudy) -> Result<Figure> {
     let (simple, modal) = (
         study.models.simple_wheel.name(),
         study.models.modal_wheel.name(),
@@ -171,11 +171,11 @@ pub(crate) fn hybrid_svg(study: &HybridStudy) -> Result<String> {
             ],
         })
         .collect();
-    render_svg(&panels, 900, 420)
+    render(&panels, 900, 420)
 }
 
 /// Direct − hybrid for every case of the grid, one panel per flat depth (Fig. 17).
-pub(crate) fn grid_svg(study: &HybridStudy) -> Result<String> {
+pub(crate) fn grid_plot(study: &HybridStudy) -> Result<Figure> {
     let comparisons = &study.comparisons;
     let panels: Vec<Panel> = ["1 mm", "2 mm"]
         .iter()
@@ -191,5 +191,5 @@ pub(crate) fn grid_svg(study: &HybridStudy) -> Result<String> {
                 .collect(),
         })
         .collect();
-    render_svg(&panels, 900, 460)
+    render(&panels, 900, 460)
 }

@@ -795,6 +795,23 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
     }
 }
 
+/// Largest title font, 18 px down to 11 px, whose text fits in a chart `width` pixels wide
+/// (a title wider than its chart is centred past the figure's edge and cut).
+fn caption_size(title: &str, width: u32) -> Result<u32> {
+    register_font();
+    for size in (11..=18).rev() {
+        let text_width = ("sans-serif", size)
+            .into_font()
+            .box_size(title)
+            .map_err(plot_error)?
+            .0;
+        if text_width + 24 <= width {
+            return Ok(size);
+        }
+    }
+    Ok(11)
+}
+
 /// The coordinates of a chart and how their ticks read.
 struct Axes<'f, X> {
     x: X,
@@ -813,8 +830,9 @@ where
     X: AsRangedCoord<Value = f64>,
     X::CoordDescType: ValueFormatter<f64>,
 {
+    let title_size = caption_size(&panel.title, area.dim_in_pixel().0)?;
     let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, ("sans-serif", 18))
+        .caption(&panel.title, ("sans-serif", title_size))
         .margin(12)
         // Room for half of the last tick label, which is centred on the frame's right edge.
         .margin_right(28)
@@ -861,6 +879,16 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn long_titles_get_a_smaller_font_to_fit_their_chart() {
+        let long = "Wheel velocity at the contact point, new flat 2 mm, 50 kN, 80 km/h (Fig. 16)";
+        assert_eq!(caption_size("short", 500).unwrap(), 18);
+        let size = caption_size(long, 520).unwrap();
+        assert!(size < 18);
+        let width = ("sans-serif", size).into_font().box_size(long).unwrap().0;
+        assert!(width + 24 <= 520, "{width}");
+    }
 
     fn panel(log_x: bool, series: Vec<Series>) -> Panel {
         Panel {

@@ -4,7 +4,7 @@
 use anyhow::Result;
 use railnoise::study::{CaseOutcome, CaseSummary, HistoryRows};
 
-use crate::plot::{render_svg, Panel, Series};
+use crate::plot::{render, Figure, Panel, Series};
 
 /// The summary of one case as JSON, keys carrying their units.
 pub fn summary_json(outcome: &CaseOutcome) -> Result<serde_json::Value> {
@@ -191,7 +191,7 @@ fn plot_window(outcome: &CaseOutcome) -> f64 {
 }
 
 /// Force (upper) and displacements (lower) around the defect for each case, like Fig. 10.
-pub fn time_history_svg(outcomes: &[CaseOutcome]) -> Result<String> {
+pub fn time_history_plot(outcomes: &[CaseOutcome]) -> Result<Figure> {
     let mut panels = Vec::new();
     for outcome in outcomes {
         let Some(h) = outcome.response.history.as_ref() else {
@@ -241,7 +241,7 @@ pub fn time_history_svg(outcomes: &[CaseOutcome]) -> Result<String> {
             ],
         });
     }
-    render_svg(&panels, 900, 330)
+    render(&panels, 900, 330)
 }
 
 fn scaled(values: &[f64], factor: f64) -> Vec<f64> {

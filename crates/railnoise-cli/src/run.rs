@@ -9,9 +9,9 @@ use serde_json::json;
 
 use crate::load::load;
 use crate::output::Outputs;
-use crate::report::{summary_json, summary_table, time_history_csv, time_history_svg};
+use crate::report::{summary_json, summary_table, time_history_csv, time_history_plot};
 use crate::spectra::{
-    equivalent_roughness_csv, force_spectrum_csv, force_spectrum_svg, roughness_svg,
+    equivalent_roughness_csv, force_spectrum_csv, force_spectrum_plot, roughness_plot,
 };
 use crate::{say, InputError};
 
@@ -39,14 +39,14 @@ pub fn run(scenario: Option<&Path>, out: &Path, history: HistoryRows) -> Result<
     if history != HistoryRows::None {
         outputs.add("time_history.csv", time_history_csv(&outcomes, history)?);
     }
-    outputs.add("time_history.svg", time_history_svg(&outcomes)?);
+    outputs.add_figure("time_history", time_history_plot(&outcomes)?);
     outputs.add("force_spectrum.csv", force_spectrum_csv(&outcomes)?);
-    outputs.add("force_spectrum.svg", force_spectrum_svg(&outcomes)?);
+    outputs.add_figure("force_spectrum", force_spectrum_plot(&outcomes)?);
     outputs.add(
         "equivalent_roughness.csv",
         equivalent_roughness_csv(&outcomes)?,
     );
-    outputs.add("equivalent_roughness.svg", roughness_svg(&outcomes)?);
+    outputs.add_figure("equivalent_roughness", roughness_plot(&outcomes)?);
     let written = outputs.write(out)?;
     say(summary_table(&outcomes).trim_end());
     for path in written {

@@ -6,7 +6,7 @@ use railnoise::roughness::RoughnessBand;
 use railnoise::spectrum::Reference;
 use railnoise::study::{BandRow, CaseOutcome};
 
-use crate::plot::{render_svg, Panel, Series};
+use crate::plot::{render, Figure, Panel, Series};
 
 /// A level for a table: empty for a band with no harmonic in it (−∞ dB).
 pub fn cell(level_db: f64) -> String {
@@ -88,7 +88,7 @@ fn band_series(
 }
 
 /// One-third-octave spectra of the contact force (Fig. 12).
-pub fn force_spectrum_svg(outcomes: &[CaseOutcome]) -> Result<String> {
+pub fn force_spectrum_plot(outcomes: &[CaseOutcome]) -> Result<Figure> {
     let panel = Panel {
         title: "One-third-octave spectrum of the contact force (Fig. 12)".into(),
         x_label: "frequency [Hz]".into(),
@@ -107,12 +107,12 @@ pub fn force_spectrum_svg(outcomes: &[CaseOutcome]) -> Result<String> {
             })
             .collect(),
     };
-    render_svg(&[panel], 900, 480)
+    render(&[panel], 900, 480)
 }
 
 /// Equivalent roughness against the defect input, against frequency and wavelength
 /// (Figs. 18 and 19).
-pub fn roughness_svg(outcomes: &[CaseOutcome]) -> Result<String> {
+pub fn roughness_plot(outcomes: &[CaseOutcome]) -> Result<Figure> {
     let series = |x: &dyn Fn(&RoughnessBand) -> f64| {
         outcomes
             .iter()
@@ -137,7 +137,7 @@ pub fn roughness_svg(outcomes: &[CaseOutcome]) -> Result<String> {
             })
             .collect()
     };
-    render_svg(
+    render(
         &[
             Panel {
                 title: "Equivalent roughness and the displacement input (Figs. 18, 19)".into(),

@@ -10,7 +10,7 @@ use railnoise::study::{sweep as run_sweep, BandRow, SweepPoint, SweepRow};
 use crate::grid::parse_grid;
 use crate::load::load;
 use crate::output::Outputs;
-use crate::plot::{render_svg, Panel, Series};
+use crate::plot::{render, Figure, Panel, Series};
 use crate::say;
 use crate::spectra::{band_cells, optional};
 
@@ -38,7 +38,7 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
     let mut outputs = Outputs::default();
     outputs.add("sweep.csv", sweep_csv(&points)?);
     outputs.add("sweep_bands.csv", sweep_bands_csv(&points)?);
-    outputs.add("sweep.svg", sweep_svg(&points)?);
+    outputs.add_figure("sweep", sweep_plot(&points)?);
     let written = outputs.write(out)?;
     say(format!("{} cases from {}", points.len(), loaded.source));
     let largest =
@@ -117,7 +117,7 @@ fn sweep_bands_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
 
 /// Peak ratio against speed, one curve per defect and load (Fig. 13); against load, one curve
 /// per defect, when the sweep has one speed and several loads.
-fn sweep_svg(points: &[SweepPoint]) -> Result<String> {
+fn sweep_plot(points: &[SweepPoint]) -> Result<Figure> {
     let distinct = |value: fn(&SweepPoint) -> f64| {
         let mut values: Vec<u64> = points.iter().map(|p| value(p).to_bits()).collect();
         values.sort_unstable();
@@ -158,5 +158,5 @@ fn sweep_svg(points: &[SweepPoint]) -> Result<String> {
         log_x: false,
         series,
     };
-    render_svg(&[panel], 900, 520)
+    render(&[panel], 900, 520)
 }

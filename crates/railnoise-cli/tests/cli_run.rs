@@ -38,7 +38,8 @@ fn run_with_no_scenario_runs_the_reference_case() {
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(names.len(), 7, "{names:?}");
+    // Seven files and a PNG beside each of the three SVGs.
+    assert_eq!(names.len(), 10, "{names:?}");
 }
 
 /// The scenario file that must work, as the specification spells it.

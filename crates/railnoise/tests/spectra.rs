@@ -118,7 +118,13 @@ fn parseval_over_bands_that_cover_the_whole_spectrum() {
     // f₁ to the 100 kHz band then hold every line 1 … (N − 1)/2 once.
     let edge = Band::from_index(20).upper;
     let circumference = std::f64::consts::TAU * RADIUS;
-    let odd = |n: f64| if (n as u64).is_multiple_of(2) { n + 1.0 } else { n };
+    let odd = |n: f64| {
+        if (n as u64).is_multiple_of(2) {
+            n + 1.0
+        } else {
+            n
+        }
+    };
     let steps = odd((2.0 * edge * circumference / (80.0 * KMH)).round());
     let period = steps / (2.0 * edge);
     let options = SimulationOptions {

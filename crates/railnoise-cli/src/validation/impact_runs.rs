@@ -10,7 +10,7 @@ use railnoise::scenario::Case;
 use super::impact::{case_with, summary, FLATS};
 use super::markdown::{verdict, Table};
 use crate::plot::{render_svg, Panel, Series};
-use crate::report::time_history_svg;
+use crate::report::time_history_plot;
 use railnoise::spectrum::third_octave_bands;
 use railnoise::study::run_case;
 
@@ -244,7 +244,7 @@ pub(super) fn histories(text: &mut String, figures: &mut Vec<(String, String)>) 
             .iter()
             .map(|&v| run_case(&case, v / 3.6, &third_octave_bands()))
             .collect::<Result<Vec<_>, _>>()?;
-        figures.push((file.into(), time_history_svg(&outcomes)?));
+        figures.push((file.into(), time_history_plot(&outcomes)?.svg));
         text.push_str(&format!("{figure}: ![{label}](validation/{file})\n\n"));
     }
     Ok(())

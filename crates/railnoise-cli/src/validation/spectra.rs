@@ -14,8 +14,8 @@ use railnoise::study::{hybrid_bands, run_case, CaseOutcome, HybridStudy};
 
 use super::markdown::{verdict, Table};
 use super::Section;
-use crate::hybrid_check::{grid_svg, hybrid_svg};
-use crate::spectra::{force_spectrum_svg, roughness_svg};
+use crate::hybrid_check::{grid_plot, hybrid_plot};
+use crate::spectra::{force_spectrum_plot, roughness_plot};
 
 const RADIUS: f64 = paper::WHEEL_RADIUS;
 
@@ -326,19 +326,19 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
     ));
     figures.push((
         "fig12_force_new.svg".into(),
-        force_spectrum_svg(&new_spectra)?,
+        force_spectrum_plot(&new_spectra)?.svg,
     ));
     figures.push((
         "fig12_force_rounded.svg".into(),
-        force_spectrum_svg(&rounded_spectra)?,
+        force_spectrum_plot(&rounded_spectra)?.svg,
     ));
     figures.push((
         "fig19_roughness_30.svg".into(),
-        roughness_svg(std::slice::from_ref(&new_spectra[0]))?,
+        roughness_plot(std::slice::from_ref(&new_spectra[0]))?.svg,
     ));
     figures.push((
         "fig19_roughness_80.svg".into(),
-        roughness_svg(std::slice::from_ref(&new_spectra[2]))?,
+        roughness_plot(std::slice::from_ref(&new_spectra[2]))?.svg,
     ));
     Ok(())
 }
@@ -437,7 +437,10 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
         models: models.clone(),
         comparisons,
     };
-    figures.push(("fig16_hybrid.svg".into(), hybrid_svg(&study(vec![fig16]))?));
-    figures.push(("fig17_hybrid_grid.svg".into(), grid_svg(&study(grid))?));
+    figures.push((
+        "fig16_hybrid.svg".into(),
+        hybrid_plot(&study(vec![fig16]))?.svg,
+    ));
+    figures.push(("fig17_hybrid_grid.svg".into(), grid_plot(&study(grid))?.svg));
     Ok(())
 }
