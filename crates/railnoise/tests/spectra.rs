@@ -196,7 +196,12 @@ fn with_a_linear_contact_the_time_domain_force_is_eq_9() {
     // start-up transient remains in the record.
     let load = 100e3;
     let system = paper_system(load);
-    let stiffness = system.contact.linearised_stiffness(load).unwrap();
+    let stiffness = system
+        .contact
+        .hertz()
+        .unwrap()
+        .linearised_stiffness(load)
+        .unwrap();
     let system = system
         .with_contact_law(ContactLaw::Linear { stiffness })
         .unwrap();
@@ -359,6 +364,11 @@ fn an_unloaded_contact_cannot_be_linearised() {
     system.static_load = 0.0;
     let err = LinearInteraction::of_system(&system).unwrap_err();
     assert!(err.to_string().contains("static load"), "{err}");
-    let err = system.contact.linearised_stiffness(-1.0).unwrap_err();
+    let err = system
+        .contact
+        .hertz()
+        .unwrap()
+        .linearised_stiffness(-1.0)
+        .unwrap_err();
     assert!(err.to_string().contains("must be finite and > 0"), "{err}");
 }

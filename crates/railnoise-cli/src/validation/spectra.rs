@@ -167,7 +167,7 @@ fn linear_limit(text: &mut String) -> Result<()> {
          difference over 20–2000 Hz:\n\n",
     );
     let case = flat_case(false, 100.0)?;
-    let stiffness = case.system.contact.linearised_stiffness(100e3)?;
+    let stiffness = railnoise::contact::HertzContact::default().linearised_stiffness(100e3)?;
     let system = case
         .system
         .clone()

@@ -2,35 +2,42 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::contact::HertzContact;
 use crate::error::Result;
 use crate::units::{require_positive, Unit};
 
 /// The force law of the contact spring, both with loss of contact (f = 0 for δ ≤ 0).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", deny_unknown_fields)]
 pub enum ContactLaw {
-    /// Eq. (8c): f = C_H δ^{3/2}, with the constant of the system's
-    /// [`HertzContact`](crate::contact::HertzContact).
-    #[default]
-    Hertz,
+    /// Eq. (8c): f = C_H δ^{3/2}.
+    Hertz(HertzContact),
     /// A linear spring f = k δ: the contact of eq. (9) in the time domain. With an input small
     /// enough that contact is never lost, the time-domain model is then linear and must agree
     /// with the frequency-domain one.
     Linear {
         /// Stiffness k [N/m], typically k_H at the static load
-        /// ([`HertzContact::linearised_stiffness`](crate::contact::HertzContact::linearised_stiffness)).
+        /// ([`HertzContact::linearised_stiffness`]).
         stiffness: f64,
     },
 }
 
 impl ContactLaw {
+    /// The Hertz contact, for the Hertz law.
+    pub fn hertz(&self) -> Option<&HertzContact> {
+        match self {
+            ContactLaw::Hertz(hertz) => Some(hertz),
+            ContactLaw::Linear { .. } => None,
+        }
+    }
+
     /// Checks the law's parameters.
     ///
     /// # Errors
     /// A non-positive or non-finite linear stiffness.
     pub fn validate(&self) -> Result<()> {
         match *self {
-            ContactLaw::Hertz => Ok(()),
+            ContactLaw::Hertz(hertz) => HertzContact::new(hertz.constant).map(|_| ()),
             ContactLaw::Linear { stiffness } => {
                 require_positive("contact linear stiffness", stiffness, Unit::N_PER_M)
             }
@@ -44,7 +51,9 @@ mod tests {
 
     #[test]
     fn a_linear_spring_needs_a_positive_stiffness() {
-        assert!(ContactLaw::Hertz.validate().is_ok());
+        assert!(ContactLaw::Hertz(HertzContact::default())
+            .validate()
+            .is_ok());
         assert!(ContactLaw::Linear { stiffness: 1e9 }.validate().is_ok());
         let err = ContactLaw::Linear { stiffness: 0.0 }
             .validate()

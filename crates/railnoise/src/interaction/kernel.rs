@@ -357,7 +357,7 @@ mod tests {
 
     fn hertz(system: &CoupledSystem) -> HertzLaw {
         HertzLaw {
-            constant: system.contact.constant,
+            constant: system.contact.hertz().expect("a Hertz contact").constant,
         }
     }
 

@@ -103,8 +103,8 @@ impl LinearInteraction {
     /// # Errors
     /// A non-positive static load.
     pub fn of_system(system: &CoupledSystem) -> Result<Self> {
-        let stiffness = match system.contact_law {
-            ContactLaw::Hertz => system.contact.linearised_stiffness(system.static_load)?,
+        let stiffness = match system.contact {
+            ContactLaw::Hertz(hertz) => hertz.linearised_stiffness(system.static_load)?,
             ContactLaw::Linear { stiffness } => stiffness,
         };
         Self::new(

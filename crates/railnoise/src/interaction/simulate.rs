@@ -195,9 +195,9 @@ fn with_shape(
         masses: system.mass_count(),
         order: system.track.order(),
     };
-    let hertz = match system.contact_law {
-        ContactLaw::Hertz => HertzLaw {
-            constant: system.contact.constant,
+    let hertz = match system.contact {
+        ContactLaw::Hertz(hertz) => HertzLaw {
+            constant: hertz.constant,
         },
         ContactLaw::Linear { stiffness } => {
             let law = LinearLaw { stiffness };

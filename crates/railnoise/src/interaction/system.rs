@@ -26,11 +26,9 @@ pub struct CoupledSystem {
     pub wheel: LumpedWheel,
     /// The track at the contact point (eq. 8b).
     pub track: TrackStateSpace,
-    /// The Hertzian contact spring (eq. 8c).
-    pub contact: HertzContact,
-    /// The force law of the contact spring: Hertz (eq. 8c, with `contact`'s constant) unless
-    /// a linear spring is chosen with [`CoupledSystem::with_contact_law`].
-    pub contact_law: ContactLaw,
+    /// The contact spring and its force law: Hertz (eq. 8c) unless a linear spring is chosen
+    /// with [`CoupledSystem::with_contact_law`].
+    pub contact: ContactLaw,
     /// Static wheel load W [N], applied to the top mass.
     pub static_load: f64,
 }
@@ -60,8 +58,7 @@ impl CoupledSystem {
         Ok(CoupledSystem {
             wheel,
             track,
-            contact,
-            contact_law: ContactLaw::Hertz,
+            contact: ContactLaw::Hertz(contact),
             static_load,
         })
     }
@@ -72,22 +69,22 @@ impl CoupledSystem {
     /// A linear law with a non-positive stiffness.
     pub fn with_contact_law(mut self, law: ContactLaw) -> Result<Self> {
         law.validate()?;
-        self.contact_law = law;
+        self.contact = law;
         Ok(self)
     }
 
     /// Contact compression δ [m] under a contact force [N] (W/k for the linear law).
     pub fn contact_compression(&self, force: f64) -> f64 {
-        match self.contact_law {
-            ContactLaw::Hertz => self.contact.static_compression(force),
+        match self.contact {
+            ContactLaw::Hertz(hertz) => hertz.static_compression(force),
             ContactLaw::Linear { stiffness } => force / stiffness,
         }
     }
 
     /// Tangent stiffness df/dδ of the contact spring [N/m] at a contact force [N].
     pub fn contact_stiffness(&self, force: f64) -> f64 {
-        match self.contact_law {
-            ContactLaw::Hertz => self.contact.stiffness_at(force),
+        match self.contact {
+            ContactLaw::Hertz(hertz) => hertz.stiffness_at(force),
             ContactLaw::Linear { stiffness } => stiffness,
         }
     }

@@ -198,7 +198,7 @@ mod tests {
         assert_eq!(case.label, "rounded-flat 2 mm / 121 mm");
         assert!((case.speed.unwrap() - 80.0 / 3.6).abs() < 1e-12);
         assert_eq!(case.system.static_load, 100e3);
-        assert_eq!(case.system.contact.constant, 93.7e9);
+        assert_eq!(case.system.contact.hertz().unwrap().constant, 93.7e9);
     }
 
     #[test]

@@ -34,10 +34,18 @@ pub fn hybrid_models_of(case: &Case) -> Result<HybridModels> {
                 .to_string(),
         });
     }
+    let contact = *case
+        .system
+        .contact
+        .hertz()
+        .ok_or_else(|| Error::Inconsistent {
+            message: "the hybrid check linearises a Hertz contact; this case has a linear spring"
+                .to_string(),
+        })?;
     Ok(HybridModels {
         simple_wheel: case.system.wheel.clone(),
         modal_wheel,
-        contact: case.system.contact,
+        contact,
         track: case.track.receptance.clone(),
     })
 }

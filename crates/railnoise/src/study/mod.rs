@@ -11,6 +11,29 @@
 //!
 //! The command-line tool and the Python package are argument parsing, files and plots over
 //! these functions; every number they write comes from here.
+//!
+//! ```
+//! use railnoise::paper;
+//! use railnoise::scenario::Case;
+//! use railnoise::spectrum::third_octave_bands;
+//! use railnoise::study::{run_case, sweep, CaseSummary};
+//!
+//! // The reference case (Fig. 10(b)) at 80 km/h: its summary as summary.json holds it.
+//! let case = Case::reference();
+//! let outcome = run_case(&case, 80.0 / 3.6, &third_octave_bands())?;
+//! let summary = CaseSummary::of(&outcome);
+//! assert_eq!(summary.loss_of_contact_count, 2);
+//!
+//! // The four flats of Fig. 13 over 10–200 km/h at 100 kN, with spectra (all cores).
+//! let flats: Vec<Case> = paper::fig13_flats()
+//!     .into_iter()
+//!     .map(|flat| case.with_defect(flat))
+//!     .collect::<Result<_, _>>()?;
+//! let speeds: Vec<f64> = (1..=20).map(|i| 10.0 * i as f64).collect();
+//! let points = sweep(&flats, &speeds, &[100.0], &third_octave_bands(), &|| {})?;
+//! assert_eq!(points.len(), 80);
+//! # Ok::<(), railnoise::Error>(())
+//! ```
 
 mod hybrid;
 mod outcome;

@@ -79,8 +79,8 @@ pub struct CaseSummary {
     pub static_load_kn: f64,
     /// Wheel radius [m].
     pub wheel_radius_m: f64,
-    /// Hertz constant [GN/m^1.5].
-    pub hertz_constant_gn_per_m1_5: f64,
+    /// Hertz constant [GN/m^1.5]; `None` for a linear contact spring.
+    pub hertz_constant_gn_per_m1_5: Option<f64>,
     /// Largest contact force [kN].
     pub peak_force_kn: f64,
     /// When it occurs [ms].
@@ -163,7 +163,7 @@ impl CaseSummary {
             speed_kmh: outcome.speed * 3.6,
             static_load_kn: s.static_load / KN,
             wheel_radius_m: case.wheel_radius,
-            hertz_constant_gn_per_m1_5: case.system.contact.constant / 1e9,
+            hertz_constant_gn_per_m1_5: case.system.contact.hertz().map(|h| h.constant / 1e9),
             peak_force_kn: s.peak_force / KN,
             peak_time_ms: s.peak_time * 1e3,
             peak_ratio: s.peak_ratio(),
