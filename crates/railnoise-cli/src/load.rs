@@ -18,13 +18,30 @@ pub struct Loaded {
     pub cases: Vec<Case>,
 }
 
-/// Reads and parses a scenario file, without building its cases.
+/// Reads, parses and checks a scenario file, without building its cases; prints the warnings
+/// of values let through by `allow_out_of_range`.
 pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
     let text = fs::read_to_string(path)
         .map_err(|e| InputError(format!("cannot read the scenario {}: {e}", path.display())))?;
     let source = path.display().to_string();
-    let scenario = Scenario::from_toml(&text).with_context(|| format!("in {source}"))?;
+    let scenario = located(&source, Scenario::from_toml(&text))?;
+    warn(&located(&source, scenario.check())?);
     Ok((source, scenario))
+}
+
+/// Names the scenario an error came from, so that every message starts with the file.
+pub fn located<T>(source: &str, result: railnoise::Result<T>) -> Result<T> {
+    result.with_context(|| format!("in {source}"))
+}
+
+/// Prints warnings to standard error, each once.
+fn warn(warnings: &[String]) {
+    let mut seen = std::collections::HashSet::new();
+    for warning in warnings {
+        if seen.insert(warning) {
+            eprintln!("warning: {warning}");
+        }
+    }
 }
 
 /// Loads a scenario file, or the built-in reference scenario for `None`. Files the scenario
@@ -44,14 +61,14 @@ pub fn load(path: Option<&Path>) -> Result<Loaded> {
             PathBuf::new(),
         ),
     };
-    let scenario = Scenario::from_toml(&text).with_context(|| format!("in {source}"))?;
+    let scenario = located(&source, Scenario::from_toml(&text))?;
     let read_file = |name: &str| -> Result<String, String> {
         let full = directory.join(name);
         fs::read_to_string(&full).map_err(|e| format!("cannot read {}: {e}", full.display()))
     };
-    let cases = scenario
-        .cases(&read_file)
-        .with_context(|| format!("in {source}"))?;
+    let cases = located(&source, scenario.cases(&read_file))?;
+    let warnings: Vec<String> = cases.iter().flat_map(|c| c.warnings.clone()).collect();
+    warn(&warnings);
     Ok(Loaded {
         source,
         scenario,

@@ -40,7 +40,7 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
     let speeds = parse_grid(speeds_kmh, "--speeds-kmh")?;
     let loads = match loads_kn {
         Some(text) => parse_grid(text, "--loads-kn")?,
-        None => vec![loaded.scenario.vehicle.static_load_kn],
+        None => vec![loaded.scenario.vehicle()?.static_load_kn],
     };
     // One prepared system per case and load, shared by all its speeds.
     let mut prepared = Vec::with_capacity(loaded.cases.len() * loads.len());

@@ -9,7 +9,7 @@ use railnoise::track::decay::{track_decay_rate, wave_decay_rate};
 use railnoise::track::{mismatch, FitBand, RationalReceptance, TrackParameters};
 use serde_json::{json, Value};
 
-use crate::load::load_scenario;
+use crate::load::{load_scenario, located};
 use crate::output::Outputs;
 use crate::plot::{receptance_svg as receptance_svg_plot, ReceptanceCurve, Stroke};
 use crate::say;
@@ -35,13 +35,14 @@ fn track_case(scenario: Option<&Path>) -> Result<TrackCase> {
     let (source, spec) = match scenario {
         Some(path) => {
             let (source, scenario) = load_scenario(path)?;
-            (source, scenario.track)
+            let track = located(&source, scenario.track())?.clone();
+            (source, track)
         }
         None => ("Table 1 track".to_string(), TrackSpec::table_1()),
     };
-    let model = spec.track_model()?;
-    let criterion = serde_json::to_value(spec.fit_criterion.unwrap_or_default())?;
-    let (exact, fit_label) = match spec.model {
+    let model = located(&source, spec.track_model())?;
+    let criterion = serde_json::to_value(spec.fit_criterion())?;
+    let (exact, fit_label) = match spec.model() {
         TrackModelName::WuThompson2002 => (
             Some(TrackParameters::table_1()),
             "eq. (7), Fig. 6 coefficients",

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 use railnoise::scenario::{ModalWheelSpec, WheelModelName};
 
-use crate::load::load_scenario;
+use crate::load::{load_scenario, located};
 use crate::output::Outputs;
 use crate::plot::Stroke;
 use crate::say;
@@ -20,17 +20,15 @@ pub fn wheel(scenario: Option<&Path>, out: &Path) -> Result<()> {
     let (source, spec, chain, radius, directory) = match scenario {
         Some(path) => {
             let (source, scenario) = load_scenario(path)?;
-            let chain = (scenario.wheel.model == WheelModelName::Chain)
-                .then(|| scenario.wheel.lumped_wheel())
+            let chain = scenario
+                .wheel
+                .as_ref()
+                .filter(|w| w.model() == WheelModelName::Chain)
+                .map(|w| located(&source, w.lumped_wheel()))
                 .transpose()?;
             let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
-            (
-                source,
-                scenario.modal_wheel,
-                chain,
-                scenario.wheel.radius_m,
-                directory,
-            )
+            let radius = scenario.wheel_radius_or_default();
+            (source, scenario.modal_wheel, chain, radius, directory)
         }
         None => (
             "the paper's wheels and the UIC 920 mm preset".to_string(),
@@ -44,7 +42,7 @@ pub fn wheel(scenario: Option<&Path>, out: &Path) -> Result<()> {
         let full = directory.join(name);
         fs::read_to_string(&full).map_err(|e| format!("cannot read {}: {e}", full.display()))
     };
-    let modal = spec.modal_wheel(radius, &read_file, &mut |_| {})?;
+    let modal = located(&source, spec.modal_wheel(radius, &read_file, &mut |_| {}))?;
     let mut curves = paper_wheels();
     if let Some(chain) = chain {
         curves.push(WheelCurve {

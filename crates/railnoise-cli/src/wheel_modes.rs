@@ -3,12 +3,12 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
 use railnoise::wheel::modal::{ModalWheel, ModeFamily};
 
-use crate::load::load_scenario;
+use crate::load::{load_scenario, located};
 use crate::output::Outputs;
 use crate::plot::{render_svg, Panel, Series};
 use crate::say;
@@ -24,12 +24,8 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
         Some(path) => {
             let (source, scenario) = load_scenario(path)?;
             let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
-            (
-                source,
-                scenario.modal_wheel,
-                scenario.wheel.radius_m,
-                directory,
-            )
+            let radius = scenario.wheel_radius_or_default();
+            (source, scenario.modal_wheel, radius, directory)
         }
         None => (
             "UIC 920 mm freight wheel preset".to_string(),
@@ -45,9 +41,9 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
     let mesh = if spec.from_file() {
         None
     } else {
-        Some(spec.model(radius)?.mesh)
+        Some(located(&source, spec.model(radius))?.mesh)
     };
-    let wheel = solve(&spec, radius, &read_file)?;
+    let wheel = solve(&spec, radius, &read_file).with_context(|| format!("in {source}"))?;
     let mut outputs = Outputs::default();
     outputs.add("modes.csv", modes_csv(&wheel)?);
     outputs.add("modes.json", wheel.to_json()? + "\n");

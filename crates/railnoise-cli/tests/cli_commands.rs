@@ -234,3 +234,89 @@ fn hybrid_check_reproduces_fig_16_and_runs_the_fig_17_grid() {
     assert!(grid.lines().count() > 18 * 20, "{}", cases.len());
     assert!(dir.path().join("grid/hybrid_grid.svg").exists());
 }
+
+#[test]
+fn implausible_values_run_when_allowed_with_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = replaced("radius_m = 0.46", "radius_m = 460");
+    std::fs::write(dir.path().join("r.toml"), &scenario).unwrap();
+    let refused = railnoise(&["track", "r.toml"], dir.path());
+    assert_eq!(refused.status.code(), Some(1));
+    assert!(!dir.path().join("out").exists());
+    let allowed = format!("{scenario}\n[simulation]\nallow_out_of_range = true\n");
+    std::fs::write(dir.path().join("a.toml"), allowed).unwrap();
+    let output = railnoise(&["track", "a.toml"], dir.path());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert_eq!(
+        stderr.trim_end(),
+        "warning: [wheel] radius_m = 460 m is outside its plausible range 0.2–0.8 m; running it \
+         as asked (allow_out_of_range = true)"
+    );
+}
+
+#[test]
+fn track_needs_only_the_track_table() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("t.toml"),
+        "[track]\nmodel = \"wu-thompson-2002\"\n",
+    )
+    .unwrap();
+    let output = railnoise(&["track", "t.toml"], dir.path());
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(dir.path().join("out/track_fit.json").exists());
+    std::fs::write(
+        dir.path().join("n.toml"),
+        "[vehicle]\nstatic_load_kn = 100.0\n",
+    )
+    .unwrap();
+    let output = railnoise(&["track", "n.toml", "--out", "n"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr).trim_end(),
+        "error: in n.toml: the scenario has no [track], which this command needs"
+    );
+}
+
+#[test]
+fn wheel_modes_needs_only_the_modal_wheel_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = "[modal_wheel]\nelement_size_mm = 25.0\nmax_order = 1\n";
+    std::fs::write(dir.path().join("m.toml"), table).unwrap();
+    let output = railnoise(&["wheel-modes", "m.toml"], dir.path());
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(dir.path().join("out/modes.csv").exists());
+}
+
+#[test]
+fn wheel_modes_errors_name_the_file_and_table() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("bad.toml"),
+        "[modal_wheel]\nelement_size_mm = 0.0\n",
+    )
+    .unwrap();
+    let output = railnoise(&["wheel-modes", "bad.toml"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr).trim_end(),
+        "error: in bad.toml: [modal_wheel]: element_size_mm = 0 mm: must be finite and > 0 mm"
+    );
+    let hub = "[modal_wheel]\nhub = \"mass\"\n";
+    std::fs::write(dir.path().join("hub.toml"), hub).unwrap();
+    let output = railnoise(&["wheel-modes", "hub.toml"], dir.path());
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr).trim_end(),
+        "error: in hub.toml: [modal_wheel]: [modal_wheel] with hub = \"mass\" needs hub_mass_kg"
+    );
+    assert!(!dir.path().join("out").exists());
+}

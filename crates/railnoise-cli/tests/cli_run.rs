@@ -229,6 +229,8 @@ fn flat_longer_than_the_circumference() {
         "depth_mm = 2.0\nlength_mm = 121.0",
         "depth_mm = 0.1\nlength_mm = 3000.0",
     );
+    // 3 m is no plausible flat; allowed, the model still refuses what cannot exist.
+    let long = format!("{long}\n[simulation]\nallow_out_of_range = true\n");
     refused(
         &long,
         &[],
@@ -250,7 +252,50 @@ fn overlapping_defects() {
     let two = format!(
         "{REFERENCE}\n[[defect.also]]\nkind = \"new-flat\"\ndepth_mm = 1.0\nposition_mm = 50.0\n"
     );
-    refused(&two, &[], &["defects overlap", "position_mm"]);
+    refused(&two, &[], &["defects overlap", "move one"]);
+    assert_eq!(
+        stderr_line(&two),
+        "error: in bad.toml: [[defect]] 1 (rounded-flat): defects overlap on the tread: \
+         rounded-flat 2 mm / 121 mm runs from 0.0 to 121.0 mm and new-flat 1 mm / 60.7 mm \
+         starts at 50.0 mm; move one further around the tread"
+    );
+}
+
+/// The one line a refused scenario prints.
+fn stderr_line(scenario: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("bad.toml"), scenario).unwrap();
+    let output = railnoise(&["run", "bad.toml", "--out", "out"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    stderr.trim_end().to_string()
+}
+
+#[test]
+fn an_error_prints_its_message_once() {
+    assert_eq!(
+        stderr_line(&replaced("depth_mm = 2.0", "depth_mm = -2.0")),
+        "error: in bad.toml: [[defect]] 1 (rounded-flat): depth_mm = -2 mm: must be finite and \
+         > 0 mm"
+    );
+}
+
+#[test]
+fn a_value_in_the_wrong_unit_is_refused_with_a_hint() {
+    assert_eq!(
+        stderr_line(&replaced("radius_m = 0.46", "radius_m = 460")),
+        "error: in bad.toml: [wheel]: radius_m = 460 m is outside 0.2–0.8 m; did you mean \
+         0.46 m?; set [simulation] allow_out_of_range = true to run it anyway"
+    );
+    refused(
+        &replaced("depth_mm = 2.0", "depth_mm = 0.002"),
+        &[],
+        &[
+            "depth_mm = 0.002 mm is outside 0.05–10 mm",
+            "allow_out_of_range",
+        ],
+    );
 }
 
 #[test]

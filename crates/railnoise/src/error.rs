@@ -6,6 +6,8 @@
 
 use std::fmt;
 
+use crate::units::Unit;
+
 /// Result alias used throughout the library.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
@@ -14,16 +16,88 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[non_exhaustive]
 pub enum Error {
     /// A parameter lies outside its physically meaningful range.
-    #[error("{field} = {value}: must be {allowed}")]
+    #[error("{parameter} = {}: must be {}", unit.show_value(*value), allowed.show(*unit))]
     OutOfRange {
-        /// Name of the parameter, as it is spelled in scenario files where it has one.
-        field: String,
-        /// The value as given, with its unit.
-        value: String,
-        /// The allowed range, with its unit.
-        allowed: String,
+        /// Name of the parameter: the library's own name (`radius`, `depth`), or the scenario
+        /// key (`radius_m`) once the scenario layer has mapped it.
+        parameter: String,
+        /// The value as given, in `unit`.
+        value: f64,
+        /// The unit of `value` and of the limits in `allowed`.
+        unit: Unit,
+        /// What the value must be.
+        allowed: Allowed,
     },
-    /// Two parameters that must agree do not.
+    /// A value is valid to the model but outside the range a railway engineer would expect,
+    /// which usually means a wrong unit or a typo.
+    #[error(
+        "{key} = {} is outside {}–{}{}; set [simulation] allow_out_of_range = true to run it anyway",
+        unit.show_value(*value),
+        unit.number(*low),
+        unit.show_value(*high),
+        hint.map(|h| format!("; did you mean {}?", unit.show_value(h))).unwrap_or_default()
+    )]
+    Implausible {
+        /// The scenario key, with an index for lists (`masses_kg[1]`).
+        key: String,
+        /// The value as written, in `unit`.
+        value: f64,
+        /// The unit of the key.
+        unit: Unit,
+        /// Lowest plausible value, in `unit`.
+        low: f64,
+        /// Highest plausible value, in `unit`.
+        high: f64,
+        /// The value read in a neighbouring unit, when that would be plausible.
+        hint: Option<f64>,
+    },
+    /// A required key is missing from a table.
+    #[error("{table} needs {key}")]
+    MissingKey {
+        /// The key.
+        key: String,
+        /// The table, as written in the file (`[wheel]`, `[[defect]]`).
+        table: String,
+    },
+    /// A command needs a table the scenario does not have.
+    #[error("the scenario has no {table}, which {needed_by} needs")]
+    MissingTable {
+        /// The table (`[track]`, `[[defect]]`).
+        table: String,
+        /// What needs it (a command, or "a run").
+        needed_by: String,
+    },
+    /// A key that the chosen kind or model does not read.
+    #[error("{key} does not apply to {kind} (it reads {})", allowed.join(", "))]
+    KeyNotForKind {
+        /// The key given.
+        key: String,
+        /// The kind or model, as written (`kind = "profile"`).
+        kind: String,
+        /// The keys that kind reads.
+        allowed: Vec<String>,
+    },
+    /// Two defects on the same wheel overlap on the tread.
+    #[error(
+        "defects overlap on the tread: {first} runs from {} to {} mm and {second} starts at \
+         {} mm; move one further around the tread",
+        tread_mm(*first_start),
+        tread_mm(*first_end),
+        tread_mm(*second_start)
+    )]
+    Overlap {
+        /// Label of the defect that starts first.
+        first: String,
+        /// Where it starts around the tread [m].
+        first_start: f64,
+        /// Where it ends around the tread [m] (beyond the circumference when it wraps).
+        first_end: f64,
+        /// Label of the defect it runs into.
+        second: String,
+        /// Where that one starts [m] (plus the circumference when it wraps).
+        second_start: f64,
+    },
+    /// Two parameters that must agree do not (free-form: no caller matches on these).
     #[error("{message}")]
     Inconsistent {
         /// What disagrees, with the numbers.
@@ -77,12 +151,13 @@ pub enum Error {
     #[error("{0}")]
     Scenario(String),
     /// An error inside a named part of a scenario (for example `[[defect]] 2`).
-    #[error("{context}: {source}")]
+    #[error("{context}: {error}")]
     In {
         /// Where in the scenario the error was found.
         context: String,
-        /// The error itself (part of this error's message, so not repeated as its source).
-        source: Box<Error>,
+        /// The error itself. Part of this error's message, so deliberately not its `source()`:
+        /// a chain printer (`{:#}`) would print it a second time.
+        error: Box<Error>,
     },
     /// A rational fit of this order cannot be determined from the samples given.
     #[error(
@@ -205,14 +280,122 @@ impl Error {
     pub fn within(self, context: impl fmt::Display) -> Error {
         Error::In {
             context: context.to_string(),
-            source: Box::new(self),
+            error: Box::new(self),
+        }
+    }
+
+    /// An [`Error::OutOfRange`] renamed to `parameter` and shown in `unit` (value and limits
+    /// rescaled); any other error unchanged. The scenario layer uses it to name its own keys.
+    pub fn in_unit(self, parameter: &str, unit: Unit) -> Error {
+        match self {
+            Error::OutOfRange {
+                value,
+                unit: from,
+                allowed,
+                ..
+            } => {
+                let factor = from.si / unit.si;
+                Error::OutOfRange {
+                    parameter: parameter.to_string(),
+                    value: value * factor,
+                    unit,
+                    allowed: allowed.scaled(factor),
+                }
+            }
+            other => other,
         }
     }
 
     /// The innermost error, without the scenario context.
     pub fn root(&self) -> &Error {
         match self {
-            Error::In { source, .. } => source.root(),
+            Error::In { error, .. } => error.root(),
+            other => other,
+        }
+    }
+}
+
+/// A position around the tread [m] in millimetres, to 0.1 mm.
+fn tread_mm(position: f64) -> String {
+    format!("{:.1}", position / crate::units::MM)
+}
+
+/// What a parameter must be. Limits are in the unit of the error's value, so that a change of
+/// unit ([`Error::in_unit`]) rescales them with it.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Allowed {
+    /// Finite and > 0.
+    Positive,
+    /// Finite and >= 0.
+    NonNegative,
+    /// Any finite number.
+    Finite,
+    /// Strictly between two limits.
+    Between {
+        /// Lower limit (excluded).
+        low: f64,
+        /// Upper limit (excluded).
+        high: f64,
+    },
+    /// A comparison with a named limit, for example `<= l²/8r = 3.9785 mm`.
+    Limit {
+        /// `"<"`, `"<="`, `">"` or `">="`.
+        relation: &'static str,
+        /// What the limit is (`"l²/8r"`, `"the wheel circumference 2πr"`).
+        name: String,
+        /// The limit itself.
+        limit: f64,
+    },
+    /// A description that needs no unit (counts, orders).
+    Text(String),
+}
+
+impl Allowed {
+    /// The description, with limits shown in `unit`.
+    pub fn show(&self, unit: Unit) -> String {
+        let suffix = if unit.symbol.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", unit.symbol)
+        };
+        match self {
+            Allowed::Positive => format!("finite and > 0{suffix}"),
+            Allowed::NonNegative => format!("finite and >= 0{suffix}"),
+            Allowed::Finite => "a finite number".to_string(),
+            Allowed::Between { low, high } => format!(
+                "between {} and {} (exclusive)",
+                unit.show_value(*low),
+                unit.show_value(*high)
+            ),
+            Allowed::Limit {
+                relation,
+                name,
+                limit,
+            } => format!(
+                "{relation} {name} = {}",
+                unit.show_value(crate::units::significant(*limit, 5))
+            ),
+            Allowed::Text(text) => text.clone(),
+        }
+    }
+
+    /// The same limits multiplied by `factor`.
+    fn scaled(self, factor: f64) -> Allowed {
+        match self {
+            Allowed::Between { low, high } => Allowed::Between {
+                low: low * factor,
+                high: high * factor,
+            },
+            Allowed::Limit {
+                relation,
+                name,
+                limit,
+            } => Allowed::Limit {
+                relation,
+                name,
+                limit: limit * factor,
+            },
             other => other,
         }
     }

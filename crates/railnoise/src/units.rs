@@ -3,7 +3,7 @@
 //! The library works in SI throughout (m, s, kg, N, Hz). Scenario files name their unit in each
 //! key (`speed_kmh`, `depth_mm`, `load_kn`); the factors here convert them, once, on loading.
 
-use crate::error::{Error, Result};
+use crate::error::{Allowed, Error, Result};
 
 /// Metres per millimetre.
 pub const MM: f64 = 1e-3;
@@ -61,6 +61,10 @@ impl Unit {
     pub const GN_PER_M1_5: Unit = Unit::new("GN/m^1.5", GN_PER_M1_5);
     /// Second.
     pub const S: Unit = Unit::new("s", 1.0);
+    /// Newton-second per metre.
+    pub const N_S_PER_M: Unit = Unit::new("N·s/m", 1.0);
+    /// Newton.
+    pub const N: Unit = Unit::new("N", 1.0);
     /// Metre per second.
     pub const M_PER_S: Unit = Unit::new("m/s", 1.0);
     /// Newton per metre.
@@ -92,81 +96,112 @@ impl Unit {
 
     /// Formats an SI value in this unit.
     pub fn show(self, si_value: f64) -> String {
-        let v = si_value / self.si;
+        self.show_value(si_value / self.si)
+    }
+
+    /// Formats a value already in this unit, with the symbol.
+    pub fn show_value(self, value: f64) -> String {
         if self.symbol.is_empty() {
-            format!("{v}")
+            self.number(value)
         } else {
-            format!("{v} {}", self.symbol)
+            format!("{} {}", self.number(value), self.symbol)
         }
+    }
+
+    /// Formats a value already in this unit, without the symbol. Twelve significant digits
+    /// hide the round-off of a unit conversion (2 mm → 0.002 m → 2.0000000000000004 mm).
+    pub fn number(self, value: f64) -> String {
+        format!("{}", significant(value, 12))
     }
 }
 
-fn out_of_range(field: &str, value: f64, unit: Unit, allowed: String) -> Error {
+/// `value` rounded to `digits` significant digits.
+pub(crate) fn significant(value: f64, digits: i32) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
+    if !scale.is_finite() {
+        return value;
+    }
+    (value * scale).round() / scale
+}
+
+fn out_of_range(parameter: &str, value: f64, unit: Unit, allowed: Allowed) -> Error {
     Error::OutOfRange {
-        field: field.to_string(),
-        value: unit.show(value),
+        parameter: parameter.to_string(),
+        value: value / unit.si,
+        unit,
         allowed,
     }
 }
 
-/// Requires a finite value strictly greater than zero.
-pub fn require_positive(field: &str, value: f64, unit: Unit) -> Result<()> {
+/// Requires a finite value strictly greater than zero. `value` is SI; `unit` is the unit the
+/// error shows it in.
+pub fn require_positive(parameter: &str, value: f64, unit: Unit) -> Result<()> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(out_of_range(
-            field,
-            value,
-            unit,
-            format!("finite and > 0 {}", unit.symbol),
-        ))
+        Err(out_of_range(parameter, value, unit, Allowed::Positive))
     }
 }
 
 /// Requires a finite value greater than or equal to zero.
-pub fn require_non_negative(field: &str, value: f64, unit: Unit) -> Result<()> {
+pub fn require_non_negative(parameter: &str, value: f64, unit: Unit) -> Result<()> {
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
-        Err(out_of_range(
-            field,
-            value,
-            unit,
-            format!("finite and >= 0 {}", unit.symbol),
-        ))
+        Err(out_of_range(parameter, value, unit, Allowed::NonNegative))
     }
 }
 
 /// Requires a finite value.
-pub fn require_finite(field: &str, value: f64, unit: Unit) -> Result<()> {
+pub fn require_finite(parameter: &str, value: f64, unit: Unit) -> Result<()> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(out_of_range(
-            field,
-            value,
-            unit,
-            "a finite number".to_string(),
-        ))
+        Err(out_of_range(parameter, value, unit, Allowed::Finite))
     }
 }
 
-/// Requires `low < value < high` (open interval), both bounds in SI.
-pub fn require_between(field: &str, value: f64, low: f64, high: f64, unit: Unit) -> Result<()> {
+/// Requires `low < value < high` (open interval), all three in SI.
+pub fn require_between(parameter: &str, value: f64, low: f64, high: f64, unit: Unit) -> Result<()> {
     if value.is_finite() && value > low && value < high {
         Ok(())
     } else {
-        Err(out_of_range(
-            field,
-            value,
-            unit,
-            format!(
-                "between {} and {} (exclusive)",
-                unit.show(low),
-                unit.show(high)
-            ),
-        ))
+        let allowed = Allowed::Between {
+            low: low / unit.si,
+            high: high / unit.si,
+        };
+        Err(out_of_range(parameter, value, unit, allowed))
     }
+}
+
+/// An [`Error::OutOfRange`] for an SI `value` shown in `unit`, against a named limit (SI).
+pub fn limit_error(
+    parameter: &str,
+    value: f64,
+    unit: Unit,
+    relation: &'static str,
+    name: impl Into<String>,
+    limit: f64,
+) -> Error {
+    let allowed = Allowed::Limit {
+        relation,
+        name: name.into(),
+        limit: limit / unit.si,
+    };
+    out_of_range(parameter, value, unit, allowed)
+}
+
+/// An [`Error::OutOfRange`] for a count or an order, whose rule needs no unit.
+pub fn count_error(parameter: &str, value: usize, allowed: impl Into<String>) -> Error {
+    out_of_range(
+        parameter,
+        value as f64,
+        Unit::NONE,
+        Allowed::Text(allowed.into()),
+    )
 }
 
 #[cfg(test)]
@@ -175,10 +210,20 @@ mod tests {
 
     #[test]
     fn messages_name_field_value_and_range() {
-        let err = require_positive("depth_mm", -1e-3, Unit::MM).unwrap_err();
+        let err = require_positive("depth", -1e-3, Unit::M).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "depth = -0.001 m: must be finite and > 0 m"
+        );
+        let err = err.in_unit("depth_mm", Unit::MM);
         assert_eq!(
             err.to_string(),
             "depth_mm = -1 mm: must be finite and > 0 mm"
+        );
+        let between = require_between("nu", 0.7, 0.0, 0.5, Unit::NONE).unwrap_err();
+        assert_eq!(
+            between.to_string(),
+            "nu = 0.7: must be between 0 and 0.5 (exclusive)"
         );
         assert!(require_positive("x", f64::NAN, Unit::M).is_err());
         assert!(require_non_negative("x", 0.0, Unit::M).is_ok());

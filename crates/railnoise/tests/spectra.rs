@@ -352,7 +352,7 @@ fn an_unloaded_contact_cannot_be_linearised() {
     let mut system = paper_system(100e3);
     system.static_load = 0.0;
     let err = LinearInteraction::of_system(&system).unwrap_err();
-    assert!(err.to_string().contains("static load"), "{err}");
+    assert!(err.to_string().contains("static_load = 0 N"), "{err}");
     let err = system.contact.linearised_stiffness(-1.0).unwrap_err();
     assert!(err.to_string().contains("must be finite and > 0"), "{err}");
 }

@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::contact::elliptic::complete_integrals;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::units::{require_between, require_positive, Unit};
 
 /// The Hertz constant C_H of the paper [N/m^1.5], section 4.3.
@@ -35,11 +35,7 @@ impl HertzContact {
     /// # Errors
     /// A non-positive or non-finite constant.
     pub fn new(constant: f64) -> Result<Self> {
-        require_positive(
-            "contact hertz_constant_gn_per_m1_5",
-            constant,
-            Unit::GN_PER_M1_5,
-        )?;
+        require_positive("hertz_constant", constant, Unit::new("N/m^1.5", 1.0))?;
         Ok(HertzContact { constant })
     }
 
@@ -58,6 +54,20 @@ impl HertzContact {
         (load / self.constant).powf(2.0 / 3.0)
     }
 
+    /// Length along the rail of the contact patch under a load W [N], 2a [m], for steel of
+    /// Young's modulus E [Pa] and Poisson's ratio ν.
+    ///
+    /// Of the equivalent circular contact of C_H = (4/3) E* √R_e (Johnson, eq. 4.33) with
+    /// E* = E / (2(1 − ν²)): R_e = (3 C_H / 4E*)², δ = (W/C_H)^{2/3} and a = √(R_e δ). The
+    /// real patch is an ellipse somewhat longer along the rail (R′ > R″); the circle is the
+    /// scale to compare a defect's length with. For the paper's case (93.7 GN/m^1.5, 100 kN)
+    /// 2a = 12.5 mm.
+    pub fn patch_length(&self, load: f64, youngs_modulus: f64, poisson_ratio: f64) -> f64 {
+        let reduced = youngs_modulus / (2.0 * (1.0 - poisson_ratio * poisson_ratio));
+        let radius = (3.0 * self.constant / (4.0 * reduced)).powi(2);
+        2.0 * (radius * self.static_compression(load.max(0.0))).sqrt()
+    }
+
     /// Tangent stiffness df/dδ = (3/2) C_H^{2/3} f^{1/3} [N/m] at a contact force f [N].
     pub fn stiffness_at(&self, force: f64) -> f64 {
         1.5 * self.constant.powf(2.0 / 3.0) * force.max(0.0).cbrt()
@@ -69,11 +79,7 @@ impl HertzContact {
     /// # Errors
     /// A non-positive or non-finite load (a spring unloaded has no stiffness to linearise).
     pub fn linearised_stiffness(&self, static_load: f64) -> Result<f64> {
-        require_positive(
-            "static load for the linearised contact",
-            static_load,
-            Unit::KN,
-        )?;
+        require_positive("static_load", static_load, Unit::N)?;
         Ok(self.stiffness_at(static_load))
     }
 }
@@ -151,27 +157,24 @@ impl ContactGeometry {
     }
 
     fn validate(&self) -> Result<()> {
-        require_positive("contact wheel radius_m", self.wheel_radius, Unit::M)?;
+        require_positive("wheel_radius", self.wheel_radius, Unit::M)?;
         if self.wheel_transverse_radius.is_nan() || self.wheel_transverse_radius <= 0.0 {
-            return Err(Error::OutOfRange {
-                field: "contact wheel_transverse_radius_m".to_string(),
-                value: Unit::M.show(self.wheel_transverse_radius),
-                allowed: "> 0 m (omit it for a conical tread)".to_string(),
-            });
+            return Err(crate::units::limit_error(
+                "wheel_transverse_radius",
+                self.wheel_transverse_radius,
+                Unit::M,
+                ">",
+                "zero (omit it for a conical tread)",
+                0.0,
+            ));
         }
         require_positive(
-            "contact rail_head_transverse_radius_m",
+            "rail_head_transverse_radius",
             self.rail_head_transverse_radius,
             Unit::M,
         )?;
-        require_positive("contact youngs_modulus_gpa", self.youngs_modulus, Unit::GPA)?;
-        require_between(
-            "contact poisson_ratio",
-            self.poisson_ratio,
-            0.0,
-            0.5,
-            Unit::NONE,
-        )
+        require_positive("youngs_modulus", self.youngs_modulus, Unit::PA)?;
+        require_between("poisson_ratio", self.poisson_ratio, 0.0, 0.5, Unit::NONE)
     }
 }
 
@@ -209,6 +212,7 @@ fn elliptic_constant(a: f64, b: f64, modulus: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Error;
 
     #[test]
     fn static_compression_inverts_the_force_law() {
@@ -228,7 +232,10 @@ mod tests {
             let err = HertzContact::default()
                 .linearised_stiffness(load)
                 .unwrap_err();
-            assert!(err.to_string().starts_with("static load"), "{err}");
+            assert!(
+                matches!(&err, Error::OutOfRange { parameter, .. } if parameter == "static_load"),
+                "{err}"
+            );
         }
     }
 

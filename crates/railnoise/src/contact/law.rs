@@ -32,7 +32,7 @@ impl ContactLaw {
         match *self {
             ContactLaw::Hertz => Ok(()),
             ContactLaw::Linear { stiffness } => {
-                require_positive("contact linear stiffness", stiffness, Unit::N_PER_M)
+                require_positive("linear_stiffness", stiffness, Unit::N_PER_M)
             }
         }
     }
@@ -49,6 +49,6 @@ mod tests {
         let err = ContactLaw::Linear { stiffness: 0.0 }
             .validate()
             .unwrap_err();
-        assert!(err.to_string().contains("linear stiffness"), "{err}");
+        assert!(err.to_string().contains("linear_stiffness"), "{err}");
     }
 }

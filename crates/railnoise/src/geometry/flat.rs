@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::units::{require_positive, Unit};
+use crate::units::{limit_error, require_positive, Unit};
 
 /// How far a new flat's given length may stray from √(8 r d) [relative].
 ///
@@ -68,19 +68,19 @@ impl ParabolicFlat {
     /// Non-positive values; neither given; both given but disagreeing with l = √(8rd) by more
     /// than [`NEW_FLAT_LENGTH_TOLERANCE`]; a flat longer than the wheel circumference.
     pub fn new_flat(depth: Option<f64>, length: Option<f64>, radius: f64) -> Result<Self> {
-        require_positive("wheel radius_m", radius, Unit::M)?;
+        require_positive("radius", radius, Unit::M)?;
         let (depth, length) = match (depth, length) {
             (Some(d), None) => {
-                require_positive("depth_mm", d, Unit::MM)?;
+                require_positive("depth", d, Unit::M)?;
                 (d, new_flat_length(d, radius))
             }
             (None, Some(l)) => {
-                require_positive("length_mm", l, Unit::MM)?;
+                require_positive("length", l, Unit::M)?;
                 (new_flat_depth(l, radius), l)
             }
             (Some(d), Some(l)) => {
-                require_positive("depth_mm", d, Unit::MM)?;
-                require_positive("length_mm", l, Unit::MM)?;
+                require_positive("depth", d, Unit::M)?;
+                require_positive("length", l, Unit::M)?;
                 let expected = new_flat_length(d, radius);
                 if ((l - expected) / expected).abs() > NEW_FLAT_LENGTH_TOLERANCE {
                     return Err(Error::Inconsistent {
@@ -119,22 +119,13 @@ impl ParabolicFlat {
     /// Non-positive values; a flat deeper than its length allows (d > l²/8r, which would need
     /// a flat steeper than a new one); a flat longer than the wheel circumference.
     pub fn rounded_flat(depth: f64, length: f64, radius: f64) -> Result<Self> {
-        require_positive("wheel radius_m", radius, Unit::M)?;
-        require_positive("depth_mm", depth, Unit::MM)?;
-        require_positive("length_mm", length, Unit::MM)?;
+        require_positive("radius", radius, Unit::M)?;
+        require_positive("depth", depth, Unit::M)?;
+        require_positive("length", length, Unit::M)?;
         check_circumference(length, radius)?;
         let deepest = new_flat_depth(length, radius);
         if depth > deepest * (1.0 + 1e-9) {
-            return Err(Error::OutOfRange {
-                field: "depth_mm".to_string(),
-                value: Unit::MM.show(depth),
-                allowed: format!(
-                    "<= l²/8r = {:.4} mm for a flat {:.1} mm long on a wheel of radius {radius} \
-                     m (a deeper flat of this length cannot be cut into a round wheel)",
-                    deepest / 1e-3,
-                    length / 1e-3
-                ),
-            });
+            return Err(limit_error("depth", depth, Unit::M, "<=", "l²/8r", deepest));
         }
         Ok(ParabolicFlat {
             depth,
@@ -220,14 +211,17 @@ impl ChordFlat {
     /// # Errors
     /// Non-positive values; a depth of the wheel radius or more.
     pub fn new(depth: f64, radius: f64) -> Result<Self> {
-        require_positive("wheel radius_m", radius, Unit::M)?;
-        require_positive("depth_mm", depth, Unit::MM)?;
+        require_positive("radius", radius, Unit::M)?;
+        require_positive("depth", depth, Unit::M)?;
         if depth >= radius {
-            return Err(Error::OutOfRange {
-                field: "depth_mm".to_string(),
-                value: Unit::MM.show(depth),
-                allowed: format!("< the wheel radius {} mm", radius / 1e-3),
-            });
+            return Err(limit_error(
+                "depth",
+                depth,
+                Unit::M,
+                "<",
+                "the wheel radius",
+                radius,
+            ));
         }
         let flat = ChordFlat { depth, radius };
         check_circumference(flat.length(), radius)?;
@@ -290,14 +284,14 @@ impl ChordFlat {
 fn check_circumference(length: f64, radius: f64) -> Result<()> {
     let circumference = 2.0 * std::f64::consts::PI * radius;
     if length >= circumference {
-        return Err(Error::OutOfRange {
-            field: "length_mm".to_string(),
-            value: Unit::MM.show(length),
-            allowed: format!(
-                "< the wheel circumference 2πr = {:.1} mm",
-                circumference / 1e-3
-            ),
-        });
+        return Err(limit_error(
+            "length",
+            length,
+            Unit::M,
+            "<",
+            "the wheel circumference 2πr",
+            circumference,
+        ));
     }
     Ok(())
 }
@@ -305,6 +299,7 @@ fn check_circumference(length: f64, radius: f64) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::Allowed;
 
     const R: f64 = 0.46;
 
@@ -337,9 +332,23 @@ mod tests {
     #[test]
     fn bad_flats_are_refused_with_the_limit() {
         let too_deep = ParabolicFlat::rounded_flat(5e-3, 0.121, R).unwrap_err();
-        assert!(too_deep.to_string().contains("3.9785 mm"), "{too_deep}");
+        assert!(
+            matches!(
+                &too_deep,
+                Error::OutOfRange {
+                    parameter,
+                    value,
+                    allowed: Allowed::Limit { limit, .. },
+                    ..
+                } if parameter == "depth" && *value == 5e-3 && (limit - 3.9785e-3).abs() < 1e-7
+            ),
+            "{too_deep}"
+        );
         let too_long = ParabolicFlat::rounded_flat(1e-3, 3.0, R).unwrap_err();
-        assert!(too_long.to_string().contains("2890.3 mm"), "{too_long}");
+        assert!(
+            too_long.to_string().contains("2πr = 2.8903 m"),
+            "{too_long}"
+        );
         assert!(ParabolicFlat::new_flat(Some(2e-3), Some(0.121), R).is_err());
         assert!(ParabolicFlat::new_flat(Some(2e-3), Some(0.086), R).is_ok());
         assert!(ParabolicFlat::new_flat(Some(-2e-3), None, R).is_err());

@@ -165,7 +165,7 @@ impl WheelTrajectory {
     /// # Errors
     /// No defects; a position outside [0, 2πr); defects whose extents overlap.
     pub fn new(defects: Vec<PlacedDefect>, radius: f64) -> Result<Self> {
-        crate::units::require_positive("wheel radius_m", radius, crate::units::Unit::M)?;
+        crate::units::require_positive("radius", radius, crate::units::Unit::M)?;
         let circumference = std::f64::consts::TAU * radius;
         if defects.is_empty() {
             return Err(Error::Inconsistent {
@@ -174,14 +174,14 @@ impl WheelTrajectory {
         }
         for placed in &defects {
             if !(placed.position >= 0.0 && placed.position < circumference) {
-                return Err(Error::OutOfRange {
-                    field: "position_mm".to_string(),
-                    value: crate::units::Unit::MM.show(placed.position),
-                    allowed: format!(
-                        "in [0, {:.1}) mm, around the circumference",
-                        circumference / MM
-                    ),
-                });
+                return Err(crate::units::limit_error(
+                    "position",
+                    placed.position,
+                    crate::units::Unit::M,
+                    "<",
+                    "the circumference 2πr",
+                    circumference,
+                ));
             }
         }
         let trajectory = WheelTrajectory {
@@ -284,16 +284,12 @@ impl WheelTrajectory {
                 None => continue,
             };
             if span.1 > next_start {
-                return Err(Error::Inconsistent {
-                    message: format!(
-                        "defects overlap: {} spans {:.1}..{:.1} mm around the tread and {} \
-                         starts at {:.1} mm; move one with position_mm",
-                        span.2,
-                        span.0 / MM,
-                        span.1 / MM,
-                        next_label,
-                        next_start / MM
-                    ),
+                return Err(Error::Overlap {
+                    first: span.2.clone(),
+                    first_start: span.0,
+                    first_end: span.1,
+                    second: next_label,
+                    second_start: next_start,
                 });
             }
         }

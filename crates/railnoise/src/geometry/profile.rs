@@ -131,7 +131,7 @@ impl MeasuredProfile {
         surface: Surface,
         radius: f64,
     ) -> Result<Self> {
-        crate::units::require_positive("wheel radius_m", radius, Unit::M)?;
+        crate::units::require_positive("radius", radius, Unit::M)?;
         let fail = |message: String| Error::Profile {
             source_name: source_name.to_string(),
             line: 0,

@@ -34,9 +34,9 @@ impl RailDip {
     /// # Errors
     /// Non-positive depth, length or radius.
     pub fn new(depth: f64, length: f64, radius: f64) -> Result<Self> {
-        require_positive("depth_mm", depth, Unit::MM)?;
-        require_positive("length_mm", length, Unit::MM)?;
-        require_positive("wheel radius_m", radius, Unit::M)?;
+        require_positive("depth", depth, Unit::M)?;
+        require_positive("length", length, Unit::M)?;
+        require_positive("radius", radius, Unit::M)?;
         let shape = DipShape { depth, length };
         let table = if shape.max_curvature() < 1.0 / radius {
             TabulatedTrajectory::sample(0.0, length, TABLE_POINTS, |z0| {

@@ -218,6 +218,6 @@ mod tests {
             RationalReceptance::wu_thompson_2002().into(),
         )
         .unwrap_err();
-        assert!(err.to_string().contains("static load"), "{err}");
+        assert!(err.to_string().contains("static_load = 0 N"), "{err}");
     }
 }

@@ -121,7 +121,7 @@ impl Simulator {
     pub fn new(system: CoupledSystem, options: SimulationOptions) -> Result<Self> {
         let target_step = match options.time_step {
             Some(step) => {
-                require_positive("simulation time_step_us", step, Unit::US)?;
+                require_positive("time_step", step, Unit::S)?;
                 stability_limit(&system, system.static_load)?.check(step)?;
                 step
             }
@@ -151,7 +151,7 @@ impl Simulator {
     /// A non-positive speed; a user step beyond the stability limit at the run's peak force;
     /// divergence; no periodic state within the allowed revolutions.
     pub fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
-        require_positive("speed_kmh", speed, Unit::KMH)?;
+        require_positive("speed", speed, Unit::M_PER_S)?;
         let period = trajectory.circumference() / speed;
         let steps_per_revolution = (period / self.target_step).ceil().max(1.0) as usize;
         let grid = Grid {

@@ -49,13 +49,13 @@ impl CoupledSystem {
     ) -> Result<Self> {
         wheel.validate()?;
         HertzContact::new(contact.constant)?;
-        require_positive("vehicle static_load_kn", static_load, Unit::KN)?;
+        require_positive("static_load", static_load, Unit::N)?;
         if track.order() == 0 || track.order() > MAX_TRACK_ORDER {
-            return Err(Error::OutOfRange {
-                field: "track order".to_string(),
-                value: track.order().to_string(),
-                allowed: format!("1 to {MAX_TRACK_ORDER} states"),
-            });
+            return Err(crate::units::count_error(
+                "track_order",
+                track.order(),
+                format!("1 to {MAX_TRACK_ORDER} states"),
+            ));
         }
         Ok(CoupledSystem {
             wheel,

@@ -4,7 +4,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::contact::{ContactGeometry, HertzContact, HertzMethod};
 use crate::error::{Error, Result};
+use crate::scenario::ranges::{keyed, Checker};
 use crate::units::{GN_PER_M1_5, GPA};
+
+/// The table name in messages and in the range table.
+const TABLE: &str = "[contact]";
 
 /// The `[contact]` table. Either the constant or any of the geometry keys; with neither, the
 /// constant follows from the wheel radius and the defaults of
@@ -33,11 +37,51 @@ pub struct ContactSpec {
 }
 
 impl ContactSpec {
+    /// Checks every value against its range.
+    ///
+    /// # Errors
+    /// The first value outside its domain or, unless allowed, its plausible range.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        checker.optional(
+            TABLE,
+            "hertz_constant_gn_per_m1_5",
+            self.hertz_constant_gn_per_m1_5,
+        )?;
+        checker.optional(
+            TABLE,
+            "rail_head_transverse_radius_m",
+            self.rail_head_transverse_radius_m,
+        )?;
+        checker.optional(
+            TABLE,
+            "wheel_transverse_radius_m",
+            self.wheel_transverse_radius_m,
+        )?;
+        checker.optional(TABLE, "youngs_modulus_gpa", self.youngs_modulus_gpa)?;
+        checker.optional(TABLE, "poisson_ratio", self.poisson_ratio)
+    }
+
+    /// Young's modulus [Pa] and Poisson's ratio of the steel at the contact: as given, or the
+    /// defaults behind the paper's constant.
+    pub fn elastic_constants(&self) -> (f64, f64) {
+        let defaults = ContactGeometry::wu_thompson_2002();
+        (
+            self.youngs_modulus_gpa
+                .map_or(defaults.youngs_modulus, |e| e * GPA),
+            self.poisson_ratio.unwrap_or(defaults.poisson_ratio),
+        )
+    }
+
     /// The contact spring for a wheel of the given radius [m].
     ///
     /// # Errors
     /// The constant together with geometry keys; invalid values.
     pub fn hertz_contact(&self, wheel_radius: f64) -> Result<HertzContact> {
+        self.unkeyed_contact(wheel_radius)
+            .map_err(|e| keyed(TABLE, e))
+    }
+
+    fn unkeyed_contact(&self, wheel_radius: f64) -> Result<HertzContact> {
         let geometry_given = self.rail_head_transverse_radius_m.is_some()
             || self.wheel_transverse_radius_m.is_some()
             || self.youngs_modulus_gpa.is_some()

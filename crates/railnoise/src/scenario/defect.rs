@@ -7,7 +7,11 @@ use crate::geometry::{
     ChordFlat, Defect, MeasuredProfile, NewFlatForm, ParabolicFlat, PlacedDefect, RailDip, Surface,
     WheelTrajectory,
 };
-use crate::units::{Unit, MM};
+use crate::scenario::ranges::{keyed, Checker};
+use crate::units::MM;
+
+/// The table name in messages and in the range table.
+const TABLE: &str = "[[defect]]";
 
 /// The kinds of defect a scenario can name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -26,46 +30,181 @@ pub enum DefectKind {
 /// Reads a file named in a scenario (a measured profile); the caller decides where files live.
 pub type ReadFile<'a> = &'a dyn Fn(&str) -> std::result::Result<String, String>;
 
-/// One `[[defect]]` table (or one entry of its `[[defect.also]]` list).
+/// One `[[defect]]` table (or one entry of its `[[defect.also]]` list), by `kind`; each kind
+/// takes exactly its own keys. `name`, `position_mm` and `also` are shared by every kind and
+/// repeated in each, because serde cannot flatten them into a table that refuses unknown keys.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DefectSpec {
-    /// Which kind of defect.
-    pub kind: DefectKind,
-    /// A label for tables and plots; default: kind and dimensions.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// Depth [mm]. For a new flat, give depth, length or both.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub depth_mm: Option<f64>,
-    /// Length [mm].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub length_mm: Option<f64>,
-    /// New flats: `"approximate"` (eq. 2, default) or `"exact"` (eq. 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub form: Option<NewFlatForm>,
-    /// Profiles: the CSV file, relative to the scenario file.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub file: Option<String>,
-    /// Profiles: `"wheel"` (default) or `"rail"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub surface: Option<Surface>,
-    /// In `[[defect.also]]`: distance around the tread from the start of the main defect to
-    /// the start of this one [mm].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub position_mm: Option<f64>,
-    /// Further defects on the same wheel.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub also: Vec<DefectSpec>,
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum DefectSpec {
+    /// A newly formed flat: its depth, its length or both.
+    NewFlat {
+        /// A label for tables and plots; default: kind and dimensions.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Depth [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        depth_mm: Option<f64>,
+        /// Length [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        length_mm: Option<f64>,
+        /// `"approximate"` (eq. 2, default) or `"exact"` (eq. 1).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        form: Option<NewFlatForm>,
+        /// In `[[defect.also]]`: distance around the tread from the start of the main defect
+        /// to the start of this one [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        position_mm: Option<f64>,
+        /// Further defects on the same wheel.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        also: Vec<DefectSpec>,
+    },
+    /// A rounded flat.
+    RoundedFlat {
+        /// A label for tables and plots.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Depth [mm].
+        depth_mm: f64,
+        /// Length [mm].
+        length_mm: f64,
+        /// In `[[defect.also]]`: position around the tread [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        position_mm: Option<f64>,
+        /// Further defects on the same wheel.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        also: Vec<DefectSpec>,
+    },
+    /// A cosine dip in the railhead.
+    RailDip {
+        /// A label for tables and plots.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// Depth [mm].
+        depth_mm: f64,
+        /// Length [mm].
+        length_mm: f64,
+        /// In `[[defect.also]]`: position around the tread [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        position_mm: Option<f64>,
+        /// Further defects on the same wheel.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        also: Vec<DefectSpec>,
+    },
+    /// A measured profile.
+    Profile {
+        /// A label for tables and plots.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        name: Option<String>,
+        /// The CSV file, relative to the scenario file.
+        file: String,
+        /// `"wheel"` (default) or `"rail"`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        surface: Option<Surface>,
+        /// In `[[defect.also]]`: position around the tread [mm].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        position_mm: Option<f64>,
+        /// Further defects on the same wheel.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        also: Vec<DefectSpec>,
+    },
 }
 
 impl DefectSpec {
+    /// Which kind.
+    pub fn kind(&self) -> DefectKind {
+        match self {
+            DefectSpec::NewFlat { .. } => DefectKind::NewFlat,
+            DefectSpec::RoundedFlat { .. } => DefectKind::RoundedFlat,
+            DefectSpec::RailDip { .. } => DefectKind::RailDip,
+            DefectSpec::Profile { .. } => DefectKind::Profile,
+        }
+    }
+
+    /// The label given with `name`.
+    pub fn name(&self) -> Option<&str> {
+        self.shared().0.as_deref()
+    }
+
+    /// The position given with `position_mm` [mm].
+    pub fn position_mm(&self) -> Option<f64> {
+        self.shared().1
+    }
+
+    /// The further defects on the same wheel.
+    pub fn also(&self) -> &[DefectSpec] {
+        self.shared().2
+    }
+
+    fn shared(&self) -> (&Option<String>, Option<f64>, &[DefectSpec]) {
+        match self {
+            DefectSpec::NewFlat {
+                name,
+                position_mm,
+                also,
+                ..
+            }
+            | DefectSpec::RoundedFlat {
+                name,
+                position_mm,
+                also,
+                ..
+            }
+            | DefectSpec::RailDip {
+                name,
+                position_mm,
+                also,
+                ..
+            }
+            | DefectSpec::Profile {
+                name,
+                position_mm,
+                also,
+                ..
+            } => (name, *position_mm, also),
+        }
+    }
+
+    /// Checks this defect's values, and its companions', against their ranges.
+    ///
+    /// # Errors
+    /// The first value outside its domain or, unless allowed, its plausible range, with the
+    /// `[[defect.also]]` entry it is in.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        let (depth, length) = match self {
+            DefectSpec::NewFlat {
+                depth_mm,
+                length_mm,
+                ..
+            } => (*depth_mm, *length_mm),
+            DefectSpec::RoundedFlat {
+                depth_mm,
+                length_mm,
+                ..
+            }
+            | DefectSpec::RailDip {
+                depth_mm,
+                length_mm,
+                ..
+            } => (Some(*depth_mm), Some(*length_mm)),
+            DefectSpec::Profile { .. } => (None, None),
+        };
+        checker.optional(TABLE, "depth_mm", depth)?;
+        checker.optional(TABLE, "length_mm", length)?;
+        checker.optional(TABLE, "position_mm", self.position_mm())?;
+        for (i, other) in self.also().iter().enumerate() {
+            other
+                .check(checker)
+                .map_err(|e| e.within(also_context(i, other)))?;
+        }
+        Ok(())
+    }
+
     /// The wheel trajectory of this defect and its companions on a wheel of radius r [m].
     ///
     /// # Errors
-    /// Keys that do not belong to the kind, missing keys, invalid geometry, overlaps.
+    /// Invalid geometry, overlaps, a `position_mm` on the main defect, nested `also`.
     pub fn trajectory(&self, radius: f64, read_file: ReadFile) -> Result<WheelTrajectory> {
-        if self.position_mm.is_some() {
+        if self.position_mm().is_some() {
             return Err(Error::Inconsistent {
                 message: "position_mm belongs in [[defect.also]] entries; the main defect starts \
                           at 0"
@@ -76,31 +215,31 @@ impl DefectSpec {
             position: 0.0,
             defect: self.defect(radius, read_file)?,
         }];
-        for (i, other) in self.also.iter().enumerate() {
-            let context = format!("[[defect.also]] {} ({})", i + 1, kebab(other.kind));
+        for (i, other) in self.also().iter().enumerate() {
             let placed_other = other
                 .placed(radius, read_file)
-                .map_err(|e| e.within(&context))?;
+                .map_err(|e| e.within(also_context(i, other)))?;
             placed.push(placed_other);
         }
-        WheelTrajectory::new(placed, radius)
+        WheelTrajectory::new(placed, radius).map_err(|e| keyed(TABLE, e))
     }
 
     /// The label of the case: the name, or the defects' own labels.
     pub fn label(&self, trajectory: &WheelTrajectory) -> String {
-        self.name.clone().unwrap_or_else(|| trajectory.label())
+        self.name()
+            .map_or_else(|| trajectory.label(), str::to_string)
     }
 
     fn placed(&self, radius: f64, read_file: ReadFile) -> Result<PlacedDefect> {
-        if !self.also.is_empty() {
+        if !self.also().is_empty() {
             return Err(Error::Inconsistent {
                 message: "[[defect.also]] entries cannot have their own `also`".to_string(),
             });
         }
-        let position = self.position_mm.ok_or_else(|| Error::Inconsistent {
-            message: "position_mm is required in [[defect.also]]".to_string(),
+        let position = self.position_mm().ok_or_else(|| Error::MissingKey {
+            key: "position_mm".to_string(),
+            table: "[[defect.also]]".to_string(),
         })?;
-        crate::units::require_non_negative("position_mm", position * MM, Unit::MM)?;
         Ok(PlacedDefect {
             position: position * MM,
             defect: self.defect(radius, read_file)?,
@@ -109,91 +248,97 @@ impl DefectSpec {
 
     /// The defect itself.
     fn defect(&self, radius: f64, read_file: ReadFile) -> Result<Defect> {
-        let depth = self.depth_mm.map(|d| d * MM);
-        let length = self.length_mm.map(|l| l * MM);
-        self.only_keys_of_kind()?;
-        match self.kind {
-            DefectKind::NewFlat => match self.form.unwrap_or_default() {
-                NewFlatForm::Approximate => Ok(Defect::NewFlat(ParabolicFlat::new_flat(
-                    depth, length, radius,
-                )?)),
-                NewFlatForm::Exact => {
-                    if length.is_some() {
-                        return Err(Error::Inconsistent {
-                            message:
-                                "form = \"exact\" takes the depth only: eq. (1) fixes the length"
-                                    .to_string(),
-                        });
-                    }
-                    Ok(Defect::NewFlatExact(ChordFlat::new(
-                        required(depth, "depth_mm")?,
-                        radius,
-                    )?))
-                }
-            },
-            DefectKind::RoundedFlat => Ok(Defect::RoundedFlat(ParabolicFlat::rounded_flat(
-                required(depth, "depth_mm")?,
-                required(length, "length_mm")?,
+        self.unkeyed_defect(radius, read_file)
+            .map_err(|e| keyed(TABLE, e))
+    }
+
+    fn unkeyed_defect(&self, radius: f64, read_file: ReadFile) -> Result<Defect> {
+        match self {
+            DefectSpec::NewFlat {
+                depth_mm,
+                length_mm,
+                form,
+                ..
+            } => new_flat(
+                depth_mm.map(|d| d * MM),
+                length_mm.map(|l| l * MM),
+                *form,
+                radius,
+            ),
+            DefectSpec::RoundedFlat {
+                depth_mm,
+                length_mm,
+                ..
+            } => Ok(Defect::RoundedFlat(ParabolicFlat::rounded_flat(
+                depth_mm * MM,
+                length_mm * MM,
                 radius,
             )?)),
-            DefectKind::RailDip => Ok(Defect::RailDip(RailDip::new(
-                required(depth, "depth_mm")?,
-                required(length, "length_mm")?,
+            DefectSpec::RailDip {
+                depth_mm,
+                length_mm,
+                ..
+            } => Ok(Defect::RailDip(RailDip::new(
+                depth_mm * MM,
+                length_mm * MM,
                 radius,
             )?)),
-            DefectKind::Profile => {
-                let file = self.file.as_deref().ok_or_else(|| Error::Inconsistent {
-                    message: "kind = \"profile\" needs file".to_string(),
-                })?;
+            DefectSpec::Profile { file, surface, .. } => {
                 let text = read_file(file).map_err(|message| Error::Profile {
-                    source_name: file.to_string(),
+                    source_name: file.clone(),
                     line: 0,
                     message,
                 })?;
                 Ok(Defect::Measured(MeasuredProfile::from_csv(
                     &text,
                     file,
-                    self.surface.unwrap_or_default(),
+                    surface.unwrap_or_default(),
                     radius,
                 )?))
             }
         }
     }
+}
 
-    /// Refuses keys the kind does not read, so that a typo never passes silently.
-    fn only_keys_of_kind(&self) -> Result<()> {
-        let given = [
-            ("depth_mm", self.depth_mm.is_some()),
-            ("length_mm", self.length_mm.is_some()),
-            ("form", self.form.is_some()),
-            ("file", self.file.is_some()),
-            ("surface", self.surface.is_some()),
-        ];
-        let allowed: &[&str] = match self.kind {
-            DefectKind::NewFlat => &["depth_mm", "length_mm", "form"],
-            DefectKind::RoundedFlat | DefectKind::RailDip => &["depth_mm", "length_mm"],
-            DefectKind::Profile => &["file", "surface"],
-        };
-        match given
-            .iter()
-            .find(|(key, present)| *present && !allowed.contains(key))
-        {
-            Some((key, _)) => Err(Error::Inconsistent {
-                message: format!(
-                    "{key} does not apply to kind = \"{}\" (it reads {})",
-                    kebab(self.kind),
-                    allowed.join(", ")
-                ),
-            }),
-            None => Ok(()),
+/// A new flat from its depth and/or length [m], by the form asked for.
+fn new_flat(
+    depth: Option<f64>,
+    length: Option<f64>,
+    form: Option<NewFlatForm>,
+    radius: f64,
+) -> Result<Defect> {
+    match form.unwrap_or_default() {
+        NewFlatForm::Approximate => {
+            if depth.is_none() && length.is_none() {
+                return Err(Error::MissingKey {
+                    key: "depth_mm or length_mm".to_string(),
+                    table: "kind = \"new-flat\"".to_string(),
+                });
+            }
+            Ok(Defect::NewFlat(ParabolicFlat::new_flat(
+                depth, length, radius,
+            )?))
+        }
+        NewFlatForm::Exact => {
+            if length.is_some() {
+                return Err(Error::KeyNotForKind {
+                    key: "length_mm".to_string(),
+                    kind: "form = \"exact\" (eq. 1 fixes the length)".to_string(),
+                    allowed: vec!["depth_mm".to_string()],
+                });
+            }
+            let depth = depth.ok_or_else(|| Error::MissingKey {
+                key: "depth_mm".to_string(),
+                table: "form = \"exact\"".to_string(),
+            })?;
+            Ok(Defect::NewFlatExact(ChordFlat::new(depth, radius)?))
         }
     }
 }
 
-fn required(value: Option<f64>, key: &str) -> Result<f64> {
-    value.ok_or_else(|| Error::Inconsistent {
-        message: format!("{key} is required"),
-    })
+/// The context of a `[[defect.also]]` entry (one-based).
+fn also_context(i: usize, other: &DefectSpec) -> String {
+    format!("[[defect.also]] {} ({})", i + 1, kebab(other.kind()))
 }
 
 /// The scenario spelling of a kind.

@@ -7,6 +7,7 @@
 pub mod contact;
 pub mod defect;
 pub mod modal_wheel;
+pub mod ranges;
 pub mod simulation;
 pub mod track;
 pub mod wheel;
@@ -16,14 +17,16 @@ use serde::{Deserialize, Serialize};
 pub use contact::ContactSpec;
 pub use defect::{DefectKind, DefectSpec, ReadFile};
 pub use modal_wheel::{FiniteElementWheel, ModalWheelSpec};
-pub use simulation::SimulationSpec;
-pub use track::{PreparedTrack, TrackModelName, TrackSpec};
+pub use ranges::{Checker, KeyRange, RANGES};
+pub use simulation::{RevolutionsSpec, SimulationSpec, UntilPeriodic};
+pub use track::{ContinuousTrack, PreparedTrack, Table1Track, TrackModelName, TrackSpec};
 pub use wheel::{WheelModelName, WheelSpec};
 
+use crate::contact::HertzContact;
 use crate::error::{Error, Result};
-use crate::geometry::WheelTrajectory;
+use crate::geometry::{Defect, WheelTrajectory};
 use crate::interaction::{simulate, CoupledSystem, ImpactResponse, SimulationOptions};
-use crate::units::{require_positive, Unit, KMH, KN};
+use crate::units::{require_positive, Unit, KMH, KN, MM};
 
 /// The built-in reference scenario (also shipped as `scenarios/reference.toml`).
 pub const REFERENCE_SCENARIO: &str = include_str!("reference.toml");
@@ -36,7 +39,8 @@ pub struct VehicleSpec {
     pub static_load_kn: f64,
 }
 
-/// A scenario file.
+/// A scenario file. Every table is optional when parsing; each command asks for the tables it
+/// needs ([`Scenario::cases`] for a run, [`Scenario::track`] for the track alone).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
@@ -44,23 +48,35 @@ pub struct Scenario {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_kmh: Option<f64>,
     /// The vehicle above the wheel.
-    pub vehicle: VehicleSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<VehicleSpec>,
     /// The wheel.
-    pub wheel: WheelSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheel: Option<WheelSpec>,
     /// The contact spring.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub contact: ContactSpec,
     /// The track.
-    pub track: TrackSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track: Option<TrackSpec>,
     /// The wheel's modes for the frequency-domain stages.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub modal_wheel: ModalWheelSpec,
     /// Integration settings.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub simulation: SimulationSpec,
     /// The defect cases.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub defect: Vec<DefectSpec>,
 }
+
+/// Whether a table holds nothing but its defaults (and so need not be written out).
+fn is_default<T: Default + PartialEq>(value: &T) -> bool {
+    *value == T::default()
+}
+
+/// The paper's wheel radius [m], for commands run on a scenario without a `[wheel]`.
+pub const DEFAULT_WHEEL_RADIUS_M: f64 = 0.46;
 
 /// One runnable case: a wheel with its defects on a track under a load.
 #[derive(Debug, Clone, PartialEq)]
@@ -79,6 +95,9 @@ pub struct Case {
     pub speed: Option<f64>,
     /// Integration settings.
     pub options: SimulationOptions,
+    /// What is doubtful about the case but does not stop it: values let through by
+    /// `allow_out_of_range`, flats shorter than the contact patch.
+    pub warnings: Vec<String>,
 }
 
 impl Scenario {
@@ -95,47 +114,120 @@ impl Scenario {
         Self::from_toml(REFERENCE_SCENARIO).expect("the built-in scenario parses")
     }
 
+    /// Checks every value against its domain and plausible range (see [`RANGES`]).
+    ///
+    /// # Errors
+    /// The first value outside its domain, or outside its plausible range unless
+    /// `[simulation] allow_out_of_range = true`, with its table.
+    ///
+    /// Returns the notes of implausible values that were let through.
+    pub fn check(&self) -> Result<Vec<String>> {
+        let mut checker = Checker {
+            allow_out_of_range: self.simulation.allow_out_of_range,
+            warnings: Vec::new(),
+        };
+        checker.optional("", "speed_kmh", self.speed_kmh)?;
+        if let Some(vehicle) = &self.vehicle {
+            checker
+                .check("[vehicle]", "static_load_kn", None, vehicle.static_load_kn)
+                .map_err(|e| e.within("[vehicle]"))?;
+        }
+        if let Some(wheel) = &self.wheel {
+            wheel.check(&mut checker).map_err(|e| e.within("[wheel]"))?;
+        }
+        self.contact
+            .check(&mut checker)
+            .map_err(|e| e.within("[contact]"))?;
+        if let Some(track) = &self.track {
+            track.check(&mut checker).map_err(|e| e.within("[track]"))?;
+        }
+        self.modal_wheel
+            .check(&mut checker)
+            .map_err(|e| e.within("[modal_wheel]"))?;
+        self.simulation
+            .check(&mut checker)
+            .map_err(|e| e.within("[simulation]"))?;
+        for (i, spec) in self.defect.iter().enumerate() {
+            spec.check(&mut checker)
+                .map_err(|e| e.within(defect_context(i, spec)))?;
+        }
+        Ok(checker.warnings)
+    }
+
+    /// The `[vehicle]` table.
+    ///
+    /// # Errors
+    /// [`Error::MissingTable`] without one.
+    pub fn vehicle(&self) -> Result<&VehicleSpec> {
+        self.vehicle
+            .as_ref()
+            .ok_or_else(|| missing("[vehicle]", "a run"))
+    }
+
+    /// The `[wheel]` table.
+    ///
+    /// # Errors
+    /// [`Error::MissingTable`] without one.
+    pub fn wheel(&self) -> Result<&WheelSpec> {
+        self.wheel
+            .as_ref()
+            .ok_or_else(|| missing("[wheel]", "a run"))
+    }
+
+    /// The `[track]` table.
+    ///
+    /// # Errors
+    /// [`Error::MissingTable`] without one.
+    pub fn track(&self) -> Result<&TrackSpec> {
+        self.track
+            .as_ref()
+            .ok_or_else(|| missing("[track]", "this command"))
+    }
+
+    /// The wheel radius [m]: `[wheel] radius_m`, or the paper's 0.46 m without a `[wheel]`.
+    pub fn wheel_radius_or_default(&self) -> f64 {
+        self.wheel
+            .as_ref()
+            .map_or(DEFAULT_WHEEL_RADIUS_M, WheelSpec::radius_m)
+    }
+
     /// Every `[[defect]]` as a runnable case.
     ///
     /// `read_file` fetches files the scenario names (measured profiles).
     ///
     /// # Errors
-    /// The first invalid value, with the table it is in.
+    /// A missing table; the first invalid value, with the table it is in.
     pub fn cases(&self, read_file: ReadFile) -> Result<Vec<Case>> {
+        let notes = self.check()?;
         if self.defect.is_empty() {
-            return Err(Error::Inconsistent {
-                message: "a scenario needs at least one [[defect]]".to_string(),
-            });
+            return Err(missing("[[defect]]", "a run"));
         }
-        let speed = match self.speed_kmh {
-            Some(v) => {
-                require_positive("speed_kmh", v * KMH, Unit::KMH)?;
-                Some(v * KMH)
-            }
-            None => None,
-        };
-        let radius = self.wheel.radius().map_err(|e| e.within("[wheel]"))?;
-        let wheel = self.wheel.lumped_wheel().map_err(|e| e.within("[wheel]"))?;
+        let wheel = self.wheel()?;
+        let load = self.vehicle()?.static_load_kn * KN;
+        let speed = self.speed_kmh.map(|v| v * KMH);
+        let radius = wheel.radius_m();
+        let lumped = wheel.lumped_wheel()?;
         let contact = self
             .contact
             .hertz_contact(radius)
             .map_err(|e| e.within("[contact]"))?;
-        let track = self.track.track_model().map_err(|e| e.within("[track]"))?;
-        let load = self.vehicle.static_load_kn * KN;
-        require_positive("static_load_kn", load, Unit::KN).map_err(|e| e.within("[vehicle]"))?;
+        let track = self.track()?.track_model()?;
         let options = self
             .simulation
             .options()
             .map_err(|e| e.within("[simulation]"))?;
-        let system = CoupledSystem::new(wheel, track.state_space.clone(), contact, load)?;
+        let system = CoupledSystem::new(lumped, track.state_space.clone(), contact, load)?;
+        let patch = self.patch_length(&contact, load);
         self.defect
             .iter()
             .enumerate()
             .map(|(i, spec)| {
-                let context = format!("[[defect]] {} ({})", i + 1, defect::kebab(spec.kind));
+                let context = defect_context(i, spec);
                 let trajectory = spec
                     .trajectory(radius, read_file)
                     .map_err(|e| e.within(&context))?;
+                let mut warnings = notes.clone();
+                warnings.extend(short_flats(&context, &trajectory, patch));
                 Ok(Case {
                     label: spec.label(&trajectory),
                     track: track.clone(),
@@ -144,10 +236,56 @@ impl Scenario {
                     trajectory,
                     speed,
                     options: options.clone(),
+                    warnings,
                 })
             })
             .collect()
     }
+
+    /// Length of the Hertz contact patch along the rail under the static load [m].
+    fn patch_length(&self, contact: &HertzContact, load: f64) -> f64 {
+        let (youngs_modulus, poisson_ratio) = self.contact.elastic_constants();
+        contact.patch_length(load, youngs_modulus, poisson_ratio)
+    }
+}
+
+/// The context of a `[[defect]]` (one-based, with its kind).
+fn defect_context(i: usize, spec: &DefectSpec) -> String {
+    format!("[[defect]] {} ({})", i + 1, defect::kebab(spec.kind()))
+}
+
+fn missing(table: &str, needed_by: &str) -> Error {
+    Error::MissingTable {
+        table: table.to_string(),
+        needed_by: needed_by.to_string(),
+    }
+}
+
+/// Warnings for flats shorter than the contact patch: the point-contact model of eq. (8c)
+/// treats the patch as a point, which overstates the effect of such a short flat.
+fn short_flats(context: &str, trajectory: &WheelTrajectory, patch: f64) -> Vec<String> {
+    trajectory
+        .defects()
+        .iter()
+        .filter(|p| {
+            matches!(
+                p.defect,
+                Defect::NewFlat(_) | Defect::NewFlatExact(_) | Defect::RoundedFlat(_)
+            )
+        })
+        .filter_map(|p| {
+            let (start, end) = p.defect.extent();
+            let length = end - start;
+            (length < patch).then(|| {
+                format!(
+                    "{context}: the flat {} is shorter than the {:.1} mm Hertz contact patch at \
+                     the static load; a point contact overstates its effect",
+                    p.defect.label(),
+                    patch / MM
+                )
+            })
+        })
+        .collect()
 }
 
 impl Case {
@@ -157,7 +295,7 @@ impl Case {
     /// A non-positive load.
     pub fn with_load(&self, load: f64) -> Result<Case> {
         let mut case = self.clone();
-        require_positive("static_load_kn", load, Unit::KN)?;
+        require_positive("static_load", load, Unit::N)?;
         case.system.static_load = load;
         Ok(case)
     }
@@ -168,6 +306,7 @@ impl Case {
     /// As for [`simulate`].
     pub fn run(&self, speed: f64) -> Result<ImpactResponse> {
         simulate(&self.system, &self.trajectory, speed, &self.options)
+            .map_err(|e| ranges::keyed("[simulation]", ranges::keyed("", e)))
     }
 
     /// Runs the case at its scenario speed.
@@ -175,8 +314,9 @@ impl Case {
     /// # Errors
     /// No `speed_kmh` in the scenario; as for [`simulate`].
     pub fn run_at_scenario_speed(&self) -> Result<ImpactResponse> {
-        let speed = self.speed.ok_or_else(|| Error::Inconsistent {
-            message: "speed_kmh is required (the scenario has no speed)".to_string(),
+        let speed = self.speed.ok_or_else(|| Error::MissingKey {
+            key: "speed_kmh".to_string(),
+            table: "the top level of the scenario".to_string(),
         })?;
         self.run(speed)
     }
@@ -218,6 +358,215 @@ mod tests {
             .to_string();
         assert!(
             err.starts_with("[[defect]] 1 (rounded-flat): depth_mm = -2 mm"),
+            "{err}"
+        );
+    }
+
+    fn reference_with(from: &str, to: &str) -> Scenario {
+        assert!(REFERENCE_SCENARIO.contains(from), "{from}");
+        Scenario::from_toml(&REFERENCE_SCENARIO.replace(from, to)).unwrap()
+    }
+
+    #[test]
+    fn every_shipped_scenario_round_trips() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
+        let mut count = 0;
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let scenario = Scenario::from_toml(&text).unwrap();
+                let written = toml::to_string(&scenario).unwrap();
+                let again = Scenario::from_toml(&written)
+                    .unwrap_or_else(|e| panic!("{}: {e}\n{written}", path.display()));
+                assert_eq!(again, scenario, "{}", path.display());
+                count += 1;
+            }
+        }
+        assert!(count >= 10, "{count} scenarios");
+    }
+
+    #[test]
+    fn a_key_of_another_kind_is_refused_by_name() {
+        let text = "[[defect]]\nkind = \"profile\"\nfile = \"p.csv\"\nlength_mm = 10.0\n";
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(err.contains("unknown field `length_mm`"), "{err}");
+        assert!(err.contains("`file`"), "{err}");
+        let text = "[wheel]\nmodel = \"two-mass\"\nradius_m = 0.46\nmasses_kg = [1.0]\n";
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(err.contains("unknown field `masses_kg`"), "{err}");
+        let text = "[track]\nmodel = \"wu-thompson-2002\"\npad_loss_factor = 0.2\n";
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(err.contains("unknown field `pad_loss_factor`"), "{err}");
+    }
+
+    #[test]
+    fn an_unknown_kind_lists_the_known_ones() {
+        let err = Scenario::from_toml("[[defect]]\nkind = \"flat\"\n")
+            .unwrap_err()
+            .to_string();
+        for kind in ["new-flat", "rounded-flat", "rail-dip", "profile"] {
+            assert!(err.contains(kind), "{err}");
+        }
+        let err = Scenario::from_toml("[wheel]\nmodel = \"one-mass\"\nradius_m = 0.46\n")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("two-mass") && err.contains("chain"), "{err}");
+    }
+
+    #[test]
+    fn required_keys_of_a_kind_are_named() {
+        let text = "[[defect]]\nkind = \"rounded-flat\"\ndepth_mm = 1.0\n";
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(err.contains("missing field `length_mm`"), "{err}");
+        let text = "[wheel]\nmodel = \"chain\"\nradius_m = 0.46\nmasses_kg = [1.0]\n";
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(
+            err.contains("missing field `stiffnesses_gn_per_m`"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn revolutions_is_a_count_or_until_periodic() {
+        for (value, expected) in [
+            ("3", RevolutionsSpec::Count(3)),
+            (
+                "\"until-periodic\"",
+                RevolutionsSpec::Named(UntilPeriodic::UntilPeriodic),
+            ),
+        ] {
+            let s = Scenario::from_toml(&format!("[simulation]\nrevolutions = {value}\n")).unwrap();
+            assert_eq!(s.simulation.revolutions, Some(expected));
+        }
+        let err = Scenario::from_toml("[simulation]\nrevolutions = \"forever\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("a positive integer or \"until-periodic\""),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn tables_are_required_only_where_used() {
+        let track_only = Scenario::from_toml("[track]\nmodel = \"table-1\"\n").unwrap();
+        assert!(track_only.track().is_ok());
+        let err = track_only.cases(&no_files).unwrap_err();
+        assert!(
+            matches!(err.root(), Error::MissingTable { table, .. } if table == "[[defect]]"),
+            "{err}"
+        );
+        let no_wheel = Scenario {
+            wheel: None,
+            ..Scenario::reference()
+        };
+        let err = no_wheel.cases(&no_files).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "the scenario has no [wheel], which a run needs"
+        );
+    }
+
+    #[test]
+    fn implausible_values_are_refused_unless_allowed() {
+        let radius = reference_with("radius_m = 0.46", "radius_m = 460");
+        let err = radius.cases(&no_files).unwrap_err();
+        assert!(
+            matches!(
+                err.root(),
+                Error::Implausible { key, value, hint: Some(hint), .. }
+                    if key == "radius_m" && *value == 460.0 && (hint - 0.46).abs() < 1e-12
+            ),
+            "{err}"
+        );
+        assert!(
+            err.to_string().starts_with(
+                "[wheel]: radius_m = 460 m is outside 0.2–0.8 m; did you mean 0.46 m?"
+            ),
+            "{err}"
+        );
+        let shallow = reference_with("depth_mm = 2.0", "depth_mm = 0.002");
+        let err = shallow.cases(&no_files).unwrap_err();
+        assert!(
+            matches!(err.root(), Error::Implausible { key, .. } if key == "depth_mm"),
+            "{err}"
+        );
+        let mut allowed = shallow.clone();
+        allowed.simulation.allow_out_of_range = true;
+        let cases = allowed.cases(&no_files).unwrap();
+        assert_eq!(cases[0].warnings.len(), 1, "{:?}", cases[0].warnings);
+        assert!(cases[0].warnings[0].contains("depth_mm = 0.002 mm is outside"));
+    }
+
+    #[test]
+    fn a_value_the_model_cannot_take_is_refused_even_when_allowed() {
+        let mut negative = reference_with("depth_mm = 2.0", "depth_mm = -2.0");
+        negative.simulation.allow_out_of_range = true;
+        let err = negative.cases(&no_files).unwrap_err();
+        assert!(
+            matches!(
+                err.root(),
+                Error::OutOfRange { parameter, value, unit, .. }
+                    if parameter == "depth_mm" && *value == -2.0 && unit.symbol == "mm"
+            ),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn library_limits_are_shown_in_the_keys_unit() {
+        let deep = reference_with("depth_mm = 2.0", "depth_mm = 5.0");
+        let err = deep.cases(&no_files).unwrap_err();
+        assert!(
+            err.to_string().starts_with(
+                "[[defect]] 1 (rounded-flat): depth_mm = 5 mm: must be <= l²/8r = 3.9785 mm"
+            ),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn a_flat_shorter_than_the_contact_patch_is_warned_of() {
+        // A new flat 0.05 mm deep is 13.6 mm long; under 250 kN the patch is 16.9 mm long.
+        let text = REFERENCE_SCENARIO
+            .replace("static_load_kn = 100.0", "static_load_kn = 250.0")
+            .replace(
+                "kind = \"rounded-flat\"\ndepth_mm = 2.0\nlength_mm = 121.0",
+                "kind = \"new-flat\"\ndepth_mm = 0.05",
+            );
+        let short = Scenario::from_toml(&text).unwrap();
+        let cases = short.cases(&no_files).unwrap();
+        assert_eq!(cases[0].warnings.len(), 1, "{:?}", cases[0].warnings);
+        assert!(
+            cases[0].warnings[0].ends_with(
+                "the flat new-flat 0.05 mm / 13.6 mm is shorter than the 16.9 mm \
+                            Hertz contact patch at the static load; a point contact overstates \
+                            its effect"
+            ),
+            "{}",
+            cases[0].warnings[0]
+        );
+        assert!(Scenario::reference().cases(&no_files).unwrap()[0]
+            .warnings
+            .is_empty());
+    }
+
+    #[test]
+    fn overlapping_defects_carry_their_positions() {
+        let text = format!(
+            "{REFERENCE_SCENARIO}\n[[defect.also]]\nkind = \"new-flat\"\ndepth_mm = 1.0\nposition_mm = 50.0\n"
+        );
+        let err = Scenario::from_toml(&text)
+            .unwrap()
+            .cases(&no_files)
+            .unwrap_err();
+        assert!(
+            matches!(
+                err.root(),
+                Error::Overlap { first_end, second_start, .. }
+                    if (first_end - 0.121).abs() < 1e-9 && (second_start - 0.05).abs() < 1e-9
+            ),
             "{err}"
         );
     }

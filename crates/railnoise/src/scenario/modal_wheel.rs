@@ -5,7 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::scenario::defect::ReadFile;
-use crate::units::{require_non_negative, require_positive, Unit, GPA, MM};
+use crate::scenario::ranges::{keyed, Checker};
+use crate::units::{GPA, MM};
+
+/// The table name in messages and in the range table.
+const TABLE: &str = "[modal_wheel]";
 use crate::wheel::fe::{
     mesh, modal_analysis_with_progress, HubBoundary, Material, Mesh, ModalOptions, SectionPolygon,
     WheelSection,
@@ -144,12 +148,47 @@ impl ModalWheelSpec {
         self.modes_file.is_some()
     }
 
+    /// Checks every value against its range.
+    ///
+    /// # Errors
+    /// The first value outside its domain or, unless allowed, its plausible range.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        let keys = [
+            ("tread_radius_mm", self.tread_radius_mm),
+            ("rim_width_mm", self.rim_width_mm),
+            ("rim_depth_mm", self.rim_depth_mm),
+            ("web_thickness_mm", self.web_thickness_mm),
+            ("web_offset_mm", self.web_offset_mm),
+            ("hub_bore_radius_mm", self.hub_bore_radius_mm),
+            ("hub_outer_radius_mm", self.hub_outer_radius_mm),
+            ("hub_width_mm", self.hub_width_mm),
+            ("element_size_mm", self.element_size_mm),
+            ("frequency_limit_hz", self.frequency_limit_hz),
+            ("hub_mass_kg", self.hub_mass_kg),
+            ("axle_mass_kg", self.axle_mass_kg),
+            ("loss_factor", self.loss_factor),
+            ("loss_factor_n0", self.loss_factor_n0),
+            ("loss_factor_n1", self.loss_factor_n1),
+            ("youngs_modulus_gpa", self.youngs_modulus_gpa),
+            ("poisson_ratio", self.poisson_ratio),
+            ("density_kg_per_m3", self.density_kg_per_m3),
+        ];
+        keys.iter()
+            .try_for_each(|(key, value)| checker.optional(TABLE, key, *value))
+    }
+
     /// The finite-element model, for a wheel of rolling radius `radius` [m] unless the table
     /// sets its own.
     ///
     /// # Errors
-    /// Keys that do not belong together, invalid dimensions or options, a bad outline.
+    /// Keys that do not belong together, invalid dimensions or options, a bad outline; each
+    /// with the table, and with its key when the value is one.
     pub fn model(&self, radius: f64) -> Result<FiniteElementWheel> {
+        self.unkeyed_model(radius)
+            .map_err(|e| keyed(TABLE, e).within(TABLE))
+    }
+
+    fn unkeyed_model(&self, radius: f64) -> Result<FiniteElementWheel> {
         if self.modes_file.is_some() {
             return Err(Error::Inconsistent {
                 message: "modes_file excludes the finite-element keys".to_string(),
@@ -157,7 +196,6 @@ impl ModalWheelSpec {
         }
         let outline = self.outline(radius)?;
         let size = self.element_size_mm.unwrap_or(DEFAULT_ELEMENT_SIZE_MM);
-        require_positive("element_size_mm", size, Unit::new("mm", 1.0))?;
         let mesh = mesh(&outline, size * MM)?;
         let material = self.material()?;
         let options = self.options()?;
@@ -179,6 +217,16 @@ impl ModalWheelSpec {
         read_file: ReadFile,
         progress: &mut dyn FnMut(u32),
     ) -> Result<ModalWheel> {
+        self.unkeyed_modal_wheel(radius, read_file, progress)
+            .map_err(|e| keyed(TABLE, e).within(TABLE))
+    }
+
+    fn unkeyed_modal_wheel(
+        &self,
+        radius: f64,
+        read_file: ReadFile,
+        progress: &mut dyn FnMut(u32),
+    ) -> Result<ModalWheel> {
         if let Some(file) = &self.modes_file {
             let others = ModalWheelSpec {
                 modes_file: None,
@@ -194,7 +242,7 @@ impl ModalWheelSpec {
             })?;
             return ModalWheel::from_json(&text).map_err(|e| e.within(file));
         }
-        let model = self.model(radius)?;
+        let model = self.unkeyed_model(radius)?;
         let mut wheel =
             modal_analysis_with_progress(&model.mesh, &model.material, &model.options, progress)?;
         wheel.axle_mass = self.axle_mass()?;
@@ -205,10 +253,7 @@ impl ModalWheelSpec {
     fn axle_mass(&self) -> Result<f64> {
         match (self.hub.unwrap_or_default(), self.axle_mass_kg) {
             (HubName::Fixed, None) => Ok(DEFAULT_AXLE_MASS_KG),
-            (HubName::Fixed, Some(mass)) => {
-                require_non_negative("axle_mass_kg", mass, Unit::KG)?;
-                Ok(mass)
-            }
+            (HubName::Fixed, Some(mass)) => Ok(mass),
             (_, None) => Ok(0.0),
             (_, Some(_)) => Err(Error::Inconsistent {
                 message: "axle_mass_kg is read only with hub = \"fixed\" (a free or mass-loaded hub carries its own rigid-body motion)".to_string(),
@@ -258,9 +303,9 @@ impl ModalWheelSpec {
                 }
                 let (Some(vertices), Some(contact)) = (&self.outline_mm, self.contact_point_mm)
                 else {
-                    return Err(Error::Inconsistent {
-                        message: "section = \"outline\" needs outline_mm and contact_point_mm"
-                            .to_string(),
+                    return Err(Error::MissingKey {
+                        key: "outline_mm and contact_point_mm".to_string(),
+                        table: "[modal_wheel] with section = \"outline\"".to_string(),
                     });
                 };
                 let polygon = SectionPolygon {
@@ -291,13 +336,11 @@ impl ModalWheelSpec {
         let hub = match (self.hub.unwrap_or_default(), self.hub_mass_kg) {
             (HubName::Fixed, None) => HubBoundary::Fixed,
             (HubName::Free, None) => HubBoundary::Free,
-            (HubName::Mass, Some(mass)) => {
-                require_non_negative("hub_mass_kg", mass, Unit::KG)?;
-                HubBoundary::Mass { mass }
-            }
+            (HubName::Mass, Some(mass)) => HubBoundary::Mass { mass },
             (HubName::Mass, None) => {
-                return Err(Error::Inconsistent {
-                    message: "hub = \"mass\" needs hub_mass_kg".to_string(),
+                return Err(Error::MissingKey {
+                    key: "hub_mass_kg".to_string(),
+                    table: "[modal_wheel] with hub = \"mass\"".to_string(),
                 })
             }
             (_, Some(_)) => {

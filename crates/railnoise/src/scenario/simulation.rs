@@ -4,7 +4,29 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::interaction::{Revolutions, SimulationOptions};
-use crate::units::{require_positive, Unit, US};
+use crate::scenario::ranges::{keyed, Checker};
+use crate::units::{count_error, US};
+
+/// The table name in messages and in the range table.
+const TABLE: &str = "[simulation]";
+
+/// `revolutions`: a count, or until the response repeats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(untagged, expecting = "a positive integer or \"until-periodic\"")]
+pub enum RevolutionsSpec {
+    /// This many wheel revolutions.
+    Count(u64),
+    /// `"until-periodic"`.
+    Named(UntilPeriodic),
+}
+
+/// The one named revolutions value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum UntilPeriodic {
+    /// Integrate until the response repeats from one revolution to the next.
+    #[serde(rename = "until-periodic")]
+    UntilPeriodic,
+}
 
 /// Default relative tolerance for `revolutions = "until-periodic"`.
 pub const DEFAULT_PERIODIC_TOLERANCE: f64 = 1e-6;
@@ -20,13 +42,16 @@ pub struct SimulationSpec {
     pub time_step_us: Option<f64>,
     /// A number of revolutions (default 1), or `"until-periodic"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub revolutions: Option<toml::Value>,
+    pub revolutions: Option<RevolutionsSpec>,
     /// Relative change over a revolution that counts as periodic; default 1e-6.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub periodic_tolerance: Option<f64>,
     /// Most revolutions tried for `"until-periodic"`; default 50.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_revolutions: Option<usize>,
+    /// Run values outside their plausible range (they are refused otherwise); default false.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub allow_out_of_range: bool,
 }
 
 impl SimulationSpec {
@@ -36,44 +61,26 @@ impl SimulationSpec {
     /// A non-positive step or tolerance, a revolutions value that is neither a positive
     /// integer nor `"until-periodic"`.
     pub fn options(&self) -> Result<SimulationOptions> {
-        let time_step = match self.time_step_us {
-            Some(step) => {
-                require_positive("time_step_us", step * US, Unit::US)?;
-                Some(step * US)
-            }
-            None => None,
-        };
-        let periodic = || -> Result<Revolutions> {
-            let tolerance = self
-                .periodic_tolerance
-                .unwrap_or(DEFAULT_PERIODIC_TOLERANCE);
-            require_positive("periodic_tolerance", tolerance, Unit::NONE)?;
-            let max = self.max_revolutions.unwrap_or(DEFAULT_MAX_REVOLUTIONS);
-            if max < 2 {
-                return Err(Error::OutOfRange {
-                    field: "max_revolutions".to_string(),
-                    value: max.to_string(),
-                    allowed: ">= 2 (periodicity compares two revolutions)".to_string(),
-                });
-            }
-            Ok(Revolutions::UntilPeriodic { tolerance, max })
-        };
-        let bad = |value: String| Error::OutOfRange {
-            field: "revolutions".to_string(),
-            value,
-            allowed: "a positive integer or \"until-periodic\"".to_string(),
-        };
-        let revolutions = match &self.revolutions {
+        let time_step = self.time_step_us.map(|step| step * US);
+        let revolutions = match self.revolutions {
             None => Revolutions::Count(1),
-            Some(toml::Value::Integer(n)) if *n >= 1 => Revolutions::Count(*n as usize),
-            Some(toml::Value::String(s)) if s == "until-periodic" => periodic()?,
-            Some(other) => return Err(bad(other.to_string())),
+            Some(RevolutionsSpec::Count(n)) if n >= 1 => Revolutions::Count(n as usize),
+            Some(RevolutionsSpec::Count(n)) => {
+                return Err(count_error(
+                    "revolutions",
+                    n as usize,
+                    "a positive integer or \"until-periodic\"",
+                ))
+            }
+            Some(RevolutionsSpec::Named(UntilPeriodic::UntilPeriodic)) => self.periodic()?,
         };
         if !matches!(revolutions, Revolutions::UntilPeriodic { .. })
             && (self.periodic_tolerance.is_some() || self.max_revolutions.is_some())
         {
             return Err(Error::Inconsistent {
-                message: "periodic_tolerance and max_revolutions are read only with revolutions = \"until-periodic\"".to_string(),
+                message: "periodic_tolerance and max_revolutions are read only with \
+                          revolutions = \"until-periodic\""
+                    .to_string(),
             });
         }
         Ok(SimulationOptions {
@@ -82,5 +89,34 @@ impl SimulationSpec {
             record_history: true,
             stop_when_settled: false,
         })
+    }
+
+    /// Checks every value against its range.
+    ///
+    /// # Errors
+    /// The first value outside its domain or, unless allowed, its plausible range.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        checker.optional(TABLE, "time_step_us", self.time_step_us)?;
+        checker.optional(TABLE, "periodic_tolerance", self.periodic_tolerance)
+    }
+
+    /// Maps an error the simulation raised about a library parameter to this table's key.
+    pub fn keyed(error: Error) -> Error {
+        keyed(TABLE, error)
+    }
+
+    fn periodic(&self) -> Result<Revolutions> {
+        let tolerance = self
+            .periodic_tolerance
+            .unwrap_or(DEFAULT_PERIODIC_TOLERANCE);
+        let max = self.max_revolutions.unwrap_or(DEFAULT_MAX_REVOLUTIONS);
+        if max < 2 {
+            return Err(count_error(
+                "max_revolutions",
+                max,
+                ">= 2 (periodicity compares two revolutions)",
+            ));
+        }
+        Ok(Revolutions::UntilPeriodic { tolerance, max })
     }
 }

@@ -7,11 +7,15 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::scenario::ranges::{keyed, Checker};
 use crate::track::{
     fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, Foundation, RationalFit,
     RationalReceptance, TrackParameters, TrackStateSpace,
 };
-use crate::units::{require_non_negative, require_positive, Unit};
+use crate::units::count_error;
+
+/// The table name in messages and in the range table.
+const TABLE: &str = "[track]";
 
 /// The named track models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -38,18 +42,33 @@ pub const DEFAULT_FIT_TOLERANCE_DB: f64 = 3.0;
 /// Samples per decade of the fit band.
 const FIT_POINTS_PER_DECADE: f64 = 100.0;
 
-/// The `[track]` table.
+/// The `[track]` table, by `model`; each model takes exactly its own keys.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", deny_unknown_fields)]
+pub enum TrackSpec {
+    /// Eq. (7) with the coefficients of Fig. 6; no other key.
+    #[serde(rename = "wu-thompson-2002")]
+    WuThompson2002 {},
+    /// Eq. (7) with user coefficients.
+    #[serde(rename = "rational")]
+    Rational {
+        /// b₁ … b_N of eq. (7), SI (H in m/N, s in rad/s), highest power first.
+        numerator_si: Vec<f64>,
+        /// a₁ … a_N of eq. (7), SI, highest power first, the leading 1 omitted.
+        denominator_si: Vec<f64>,
+    },
+    /// The physical track of Table 1, any key overriding, fitted by eq. (7).
+    #[serde(rename = "table-1")]
+    Table1(Table1Track),
+    /// A physical track with every key given, fitted by eq. (7).
+    #[serde(rename = "continuous")]
+    Continuous(ContinuousTrack),
+}
+
+/// `[track]` with `model = "table-1"`: every physical key optional (Table 1's value).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct TrackSpec {
-    /// Which model.
-    pub model: TrackModelName,
-    /// b₁ … b_N of eq. (7), SI (H in m/N, s in rad/s), highest power first.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub numerator_si: Option<Vec<f64>>,
-    /// a₁ … a_N of eq. (7), SI, highest power first, the leading 1 omitted.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub denominator_si: Option<Vec<f64>>,
+pub struct Table1Track {
     /// Rail Young's modulus E [GPa]; Table 1: 210.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_youngs_modulus_gpa: Option<f64>,
@@ -109,6 +128,63 @@ pub struct TrackSpec {
     pub fit_criterion: Option<FitCriterion>,
 }
 
+/// `[track]` with `model = "continuous"`: every physical key required.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContinuousTrack {
+    /// Rail Young's modulus E [GPa].
+    pub rail_youngs_modulus_gpa: f64,
+    /// Rail shear modulus G [GPa].
+    pub rail_shear_modulus_gpa: f64,
+    /// Rail density ρ [kg/m³].
+    pub rail_density_kg_per_m3: f64,
+    /// Rail loss factor η_r (on E and G).
+    pub rail_loss_factor: f64,
+    /// Rail cross-section area A [cm²].
+    pub rail_area_cm2: f64,
+    /// Rail second moment of area for vertical bending I [cm⁴].
+    pub rail_second_moment_cm4: f64,
+    /// Timoshenko shear coefficient κ.
+    pub rail_shear_coefficient: f64,
+    /// Pad stiffness per unit length of rail k_p [MN/m²].
+    pub pad_stiffness_mn_per_m2: f64,
+    /// Pad loss factor η_p.
+    pub pad_loss_factor: f64,
+    /// Sleeper mass per unit length of rail (half a sleeper) m_s [kg/m].
+    pub sleeper_mass_kg_per_m: f64,
+    /// Ballast stiffness per unit length of rail k_b [MN/m²].
+    pub ballast_stiffness_mn_per_m2: f64,
+    /// Ballast loss factor η_b.
+    pub ballast_loss_factor: f64,
+    /// Sleeper spacing [m] (positions of the track decay rate).
+    pub sleeper_spacing_m: f64,
+    /// `"timoshenko"` or `"euler-bernoulli"`.
+    pub beam: BeamTheory,
+    /// `"pad-sleeper-ballast"` or `"winkler"`.
+    pub foundation: Foundation,
+    /// Band of the rational fit [Hz]; default [50, 5000].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_band_hz: Option<[f64; 2]>,
+    /// Order N of the fit; default 4.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_order: Option<usize>,
+    /// Largest magnitude error of the fit over its band [dB]; default 3.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_tolerance_db: Option<f64>,
+    /// `"sanathanan-koerner"` (default), `"least-squares"` or `"minimax"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_criterion: Option<FitCriterion>,
+}
+
+/// The fit keys, whichever physical model carries them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct FitKeys {
+    band_hz: Option<[f64; 2]>,
+    order: Option<usize>,
+    tolerance_db: Option<f64>,
+    criterion: Option<FitCriterion>,
+}
+
 /// A track ready for the time-domain model, with what it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PreparedTrack {
@@ -128,299 +204,310 @@ pub struct PreparedTrack {
 impl TrackSpec {
     /// `model = "table-1"` with no overrides: Table 1 fitted at order 4 over 50–5000 Hz.
     pub fn table_1() -> Self {
-        TrackSpec {
-            model: TrackModelName::Table1,
-            numerator_si: None,
-            denominator_si: None,
-            rail_youngs_modulus_gpa: None,
-            rail_shear_modulus_gpa: None,
-            rail_density_kg_per_m3: None,
-            rail_loss_factor: None,
-            rail_area_cm2: None,
-            rail_second_moment_cm4: None,
-            rail_shear_coefficient: None,
-            pad_stiffness_mn_per_m2: None,
-            pad_loss_factor: None,
-            sleeper_mass_kg_per_m: None,
-            ballast_stiffness_mn_per_m2: None,
-            ballast_loss_factor: None,
-            sleeper_spacing_m: None,
-            beam: None,
-            foundation: None,
-            fit_band_hz: None,
-            fit_order: None,
-            fit_tolerance_db: None,
-            fit_criterion: None,
+        TrackSpec::Table1(Table1Track::default())
+    }
+
+    /// Which model.
+    pub fn model(&self) -> TrackModelName {
+        match self {
+            TrackSpec::WuThompson2002 {} => TrackModelName::WuThompson2002,
+            TrackSpec::Rational { .. } => TrackModelName::Rational,
+            TrackSpec::Table1(_) => TrackModelName::Table1,
+            TrackSpec::Continuous(_) => TrackModelName::Continuous,
         }
+    }
+
+    /// The fit criterion (the default for models that are not fitted).
+    pub fn fit_criterion(&self) -> FitCriterion {
+        self.fit_keys()
+            .and_then(|f| f.criterion)
+            .unwrap_or_default()
+    }
+
+    fn fit_keys(&self) -> Option<FitKeys> {
+        let keys = |band_hz, order, tolerance_db, criterion| FitKeys {
+            band_hz,
+            order,
+            tolerance_db,
+            criterion,
+        };
+        match self {
+            TrackSpec::WuThompson2002 {} | TrackSpec::Rational { .. } => None,
+            TrackSpec::Table1(t) => Some(keys(
+                t.fit_band_hz,
+                t.fit_order,
+                t.fit_tolerance_db,
+                t.fit_criterion,
+            )),
+            TrackSpec::Continuous(t) => Some(keys(
+                t.fit_band_hz,
+                t.fit_order,
+                t.fit_tolerance_db,
+                t.fit_criterion,
+            )),
+        }
+    }
+
+    /// Checks every physical key against its range.
+    ///
+    /// # Errors
+    /// The first value outside its domain or, unless allowed, its plausible range.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        match self {
+            TrackSpec::WuThompson2002 {} | TrackSpec::Rational { .. } => return Ok(()),
+            TrackSpec::Table1(t) => t.check(checker)?,
+            TrackSpec::Continuous(t) => t.check(checker)?,
+        }
+        let fit = self.fit_keys().expect("a physical track has fit keys");
+        if let Some(band) = fit.band_hz {
+            checker.list(TABLE, "fit_band_hz", &band)?;
+        }
+        checker.optional(TABLE, "fit_tolerance_db", fit.tolerance_db)
     }
 
     /// The track this table describes.
     ///
     /// # Errors
-    /// Keys that do not belong to the model, missing keys, invalid values, a fit that misses
-    /// the receptance by more than its tolerance.
+    /// Invalid values, named by their key; a fit that misses the receptance by more than its
+    /// tolerance; each with the table.
     pub fn track_model(&self) -> Result<PreparedTrack> {
-        let physical_given = self.physical_keys().iter().any(|(_, given)| *given);
-        let fit_given = self.fit_band_hz.is_some()
-            || self.fit_order.is_some()
-            || self.fit_tolerance_db.is_some()
-            || self.fit_criterion.is_some();
-        let coefficients_given = self.numerator_si.is_some() || self.denominator_si.is_some();
-        match self.model {
-            TrackModelName::WuThompson2002 | TrackModelName::Rational => {
-                if let Some((key, _)) = self.physical_keys().iter().find(|(_, given)| *given) {
-                    return Err(Error::Inconsistent {
-                        message: format!(
-                            "{key} is read only with model = \"table-1\" or \"continuous\""
-                        ),
-                    });
-                }
-                if fit_given {
-                    return Err(Error::Inconsistent {
-                        message: "the fit_* keys are read only with model = \"table-1\" or \"continuous\"".to_string(),
-                    });
-                }
-                let receptance = self.coefficients()?;
-                let state_space = receptance.state_space();
-                Ok(PreparedTrack {
-                    receptance,
-                    state_space,
-                    physical: None,
-                    fit: None,
-                    fit_band_hz: None,
-                })
-            }
-            TrackModelName::Table1 | TrackModelName::Continuous => {
-                if coefficients_given {
-                    return Err(Error::Inconsistent {
-                        message: "numerator_si and denominator_si are read only with model = \"rational\"".to_string(),
-                    });
-                }
-                if self.model == TrackModelName::Continuous && !physical_given {
-                    return Err(Error::Inconsistent {
-                        message: "model = \"continuous\" needs every physical key; use model = \"table-1\" to start from Table 1".to_string(),
-                    });
-                }
-                self.fitted(self.physical()?)
-            }
-        }
+        self.unlocated_track_model().map_err(|e| e.within(TABLE))
     }
 
-    fn coefficients(&self) -> Result<RationalReceptance> {
-        match (self.model, &self.numerator_si, &self.denominator_si) {
-            (TrackModelName::WuThompson2002, None, None) => {
-                Ok(RationalReceptance::wu_thompson_2002())
+    fn unlocated_track_model(&self) -> Result<PreparedTrack> {
+        let physical = match self {
+            TrackSpec::WuThompson2002 {} => {
+                return Ok(PreparedTrack::rational(
+                    RationalReceptance::wu_thompson_2002(),
+                ))
             }
-            (TrackModelName::WuThompson2002, _, _) => Err(Error::Inconsistent {
-                message: "numerator_si and denominator_si are read only with model = \"rational\""
-                    .to_string(),
-            }),
-            (_, Some(b), Some(a)) => RationalReceptance::new(b.clone(), a.clone()),
-            _ => Err(Error::Inconsistent {
-                message: "model = \"rational\" needs numerator_si and denominator_si".to_string(),
-            }),
-        }
-    }
-
-    fn physical_keys(&self) -> [(&'static str, bool); 15] {
-        [
-            (
-                "rail_youngs_modulus_gpa",
-                self.rail_youngs_modulus_gpa.is_some(),
-            ),
-            (
-                "rail_shear_modulus_gpa",
-                self.rail_shear_modulus_gpa.is_some(),
-            ),
-            (
-                "rail_density_kg_per_m3",
-                self.rail_density_kg_per_m3.is_some(),
-            ),
-            ("rail_loss_factor", self.rail_loss_factor.is_some()),
-            ("rail_area_cm2", self.rail_area_cm2.is_some()),
-            (
-                "rail_second_moment_cm4",
-                self.rail_second_moment_cm4.is_some(),
-            ),
-            (
-                "rail_shear_coefficient",
-                self.rail_shear_coefficient.is_some(),
-            ),
-            (
-                "pad_stiffness_mn_per_m2",
-                self.pad_stiffness_mn_per_m2.is_some(),
-            ),
-            ("pad_loss_factor", self.pad_loss_factor.is_some()),
-            (
-                "sleeper_mass_kg_per_m",
-                self.sleeper_mass_kg_per_m.is_some(),
-            ),
-            (
-                "ballast_stiffness_mn_per_m2",
-                self.ballast_stiffness_mn_per_m2.is_some(),
-            ),
-            ("ballast_loss_factor", self.ballast_loss_factor.is_some()),
-            ("sleeper_spacing_m", self.sleeper_spacing_m.is_some()),
-            ("beam", self.beam.is_some()),
-            ("foundation", self.foundation.is_some()),
-        ]
-    }
-
-    /// The physical parameters: Table 1 with the given keys in place, each checked in the
-    /// unit of its key. With model = "continuous" every key must be given.
-    fn physical(&self) -> Result<TrackParameters> {
-        let base = TrackParameters::table_1();
-        let strict = self.model == TrackModelName::Continuous;
-        // Each value is checked as written, in the unit of its key, then scaled to SI.
-        let take = |key: &str, value: Option<f64>, default: f64, unit: Unit| -> Result<f64> {
-            let as_written = Unit::new(unit.symbol, 1.0);
-            match value {
-                Some(v) if key.ends_with("loss_factor") => {
-                    require_non_negative(key, v, as_written)?;
-                    Ok(v)
-                }
-                Some(v) => {
-                    require_positive(key, v, as_written)?;
-                    Ok(v * unit.si)
-                }
-                None if strict => Err(Error::Inconsistent {
-                    message: format!("model = \"continuous\" needs {key}"),
-                }),
-                None => Ok(default),
+            TrackSpec::Rational {
+                numerator_si,
+                denominator_si,
+            } => {
+                let receptance =
+                    RationalReceptance::new(numerator_si.clone(), denominator_si.clone())?;
+                return Ok(PreparedTrack::rational(receptance));
             }
+            TrackSpec::Table1(t) => t.physical(),
+            TrackSpec::Continuous(t) => t.physical(),
         };
-        let track = TrackParameters {
-            rail_youngs_modulus: take(
-                "rail_youngs_modulus_gpa",
-                self.rail_youngs_modulus_gpa,
-                base.rail_youngs_modulus,
-                Unit::GPA,
-            )?,
-            rail_shear_modulus: take(
-                "rail_shear_modulus_gpa",
-                self.rail_shear_modulus_gpa,
-                base.rail_shear_modulus,
-                Unit::GPA,
-            )?,
-            rail_density: take(
-                "rail_density_kg_per_m3",
-                self.rail_density_kg_per_m3,
-                base.rail_density,
-                Unit::KG_PER_M3,
-            )?,
-            rail_loss_factor: take(
-                "rail_loss_factor",
-                self.rail_loss_factor,
-                base.rail_loss_factor,
-                Unit::NONE,
-            )?,
-            rail_area: take(
-                "rail_area_cm2",
-                self.rail_area_cm2,
-                base.rail_area,
-                Unit::CM2,
-            )?,
-            rail_second_moment_of_area: take(
-                "rail_second_moment_cm4",
-                self.rail_second_moment_cm4,
-                base.rail_second_moment_of_area,
-                Unit::CM4,
-            )?,
-            rail_shear_coefficient: take(
-                "rail_shear_coefficient",
-                self.rail_shear_coefficient,
-                base.rail_shear_coefficient,
-                Unit::NONE,
-            )?,
-            pad_stiffness: take(
-                "pad_stiffness_mn_per_m2",
-                self.pad_stiffness_mn_per_m2,
-                base.pad_stiffness,
-                Unit::MN_PER_M2,
-            )?,
-            pad_loss_factor: take(
-                "pad_loss_factor",
-                self.pad_loss_factor,
-                base.pad_loss_factor,
-                Unit::NONE,
-            )?,
-            sleeper_mass: take(
-                "sleeper_mass_kg_per_m",
-                self.sleeper_mass_kg_per_m,
-                base.sleeper_mass,
-                Unit::KG_PER_M,
-            )?,
-            ballast_stiffness: take(
-                "ballast_stiffness_mn_per_m2",
-                self.ballast_stiffness_mn_per_m2,
-                base.ballast_stiffness,
-                Unit::MN_PER_M2,
-            )?,
-            ballast_loss_factor: take(
-                "ballast_loss_factor",
-                self.ballast_loss_factor,
-                base.ballast_loss_factor,
-                Unit::NONE,
-            )?,
-            sleeper_spacing: take(
-                "sleeper_spacing_m",
-                self.sleeper_spacing_m,
-                base.sleeper_spacing,
-                Unit::M,
-            )?,
+        physical.validate().map_err(|e| keyed(TABLE, e))?;
+        fitted(
+            physical,
+            self.fit_keys().expect("a physical track has fit keys"),
+        )
+    }
+}
+
+impl PreparedTrack {
+    /// A track given by its coefficients: nothing physical, nothing fitted.
+    fn rational(receptance: RationalReceptance) -> Self {
+        let state_space = receptance.state_space();
+        PreparedTrack {
+            receptance,
+            state_space,
+            physical: None,
+            fit: None,
+            fit_band_hz: None,
+        }
+    }
+}
+
+impl Table1Track {
+    fn check(&self, checker: &mut Checker) -> Result<()> {
+        checker.optional(
+            TABLE,
+            "rail_youngs_modulus_gpa",
+            self.rail_youngs_modulus_gpa,
+        )?;
+        checker.optional(TABLE, "rail_shear_modulus_gpa", self.rail_shear_modulus_gpa)?;
+        checker.optional(TABLE, "rail_density_kg_per_m3", self.rail_density_kg_per_m3)?;
+        checker.optional(TABLE, "rail_loss_factor", self.rail_loss_factor)?;
+        checker.optional(TABLE, "rail_area_cm2", self.rail_area_cm2)?;
+        checker.optional(TABLE, "rail_second_moment_cm4", self.rail_second_moment_cm4)?;
+        checker.optional(TABLE, "rail_shear_coefficient", self.rail_shear_coefficient)?;
+        checker.optional(
+            TABLE,
+            "pad_stiffness_mn_per_m2",
+            self.pad_stiffness_mn_per_m2,
+        )?;
+        checker.optional(TABLE, "pad_loss_factor", self.pad_loss_factor)?;
+        checker.optional(TABLE, "sleeper_mass_kg_per_m", self.sleeper_mass_kg_per_m)?;
+        checker.optional(
+            TABLE,
+            "ballast_stiffness_mn_per_m2",
+            self.ballast_stiffness_mn_per_m2,
+        )?;
+        checker.optional(TABLE, "ballast_loss_factor", self.ballast_loss_factor)?;
+        checker.optional(TABLE, "sleeper_spacing_m", self.sleeper_spacing_m)?;
+        Ok(())
+    }
+
+    /// Table 1 with the given keys in place, in SI.
+    fn physical(&self) -> TrackParameters {
+        let base = TrackParameters::table_1();
+        TrackParameters {
+            rail_youngs_modulus: self
+                .rail_youngs_modulus_gpa
+                .map_or(base.rail_youngs_modulus, |v| v * 1e9),
+            rail_shear_modulus: self
+                .rail_shear_modulus_gpa
+                .map_or(base.rail_shear_modulus, |v| v * 1e9),
+            rail_density: self
+                .rail_density_kg_per_m3
+                .map_or(base.rail_density, |v| v * 1.0),
+            rail_loss_factor: self
+                .rail_loss_factor
+                .map_or(base.rail_loss_factor, |v| v * 1.0),
+            rail_area: self.rail_area_cm2.map_or(base.rail_area, |v| v * 1e-4),
+            rail_second_moment_of_area: self
+                .rail_second_moment_cm4
+                .map_or(base.rail_second_moment_of_area, |v| v * 1e-8),
+            rail_shear_coefficient: self
+                .rail_shear_coefficient
+                .map_or(base.rail_shear_coefficient, |v| v * 1.0),
+            pad_stiffness: self
+                .pad_stiffness_mn_per_m2
+                .map_or(base.pad_stiffness, |v| v * 1e6),
+            pad_loss_factor: self
+                .pad_loss_factor
+                .map_or(base.pad_loss_factor, |v| v * 1.0),
+            sleeper_mass: self
+                .sleeper_mass_kg_per_m
+                .map_or(base.sleeper_mass, |v| v * 1.0),
+            ballast_stiffness: self
+                .ballast_stiffness_mn_per_m2
+                .map_or(base.ballast_stiffness, |v| v * 1e6),
+            ballast_loss_factor: self
+                .ballast_loss_factor
+                .map_or(base.ballast_loss_factor, |v| v * 1.0),
+            sleeper_spacing: self
+                .sleeper_spacing_m
+                .map_or(base.sleeper_spacing, |v| v * 1.0),
             beam_theory: self.beam.unwrap_or_default(),
             foundation: self.foundation.unwrap_or_default(),
-        };
-        if strict && (self.beam.is_none() || self.foundation.is_none()) {
-            return Err(Error::Inconsistent {
-                message: "model = \"continuous\" needs beam and foundation".to_string(),
-            });
         }
-        track.validate()?;
-        Ok(track)
+    }
+}
+
+impl ContinuousTrack {
+    fn check(&self, checker: &mut Checker) -> Result<()> {
+        checker.check(
+            TABLE,
+            "rail_youngs_modulus_gpa",
+            None,
+            self.rail_youngs_modulus_gpa,
+        )?;
+        checker.check(
+            TABLE,
+            "rail_shear_modulus_gpa",
+            None,
+            self.rail_shear_modulus_gpa,
+        )?;
+        checker.check(
+            TABLE,
+            "rail_density_kg_per_m3",
+            None,
+            self.rail_density_kg_per_m3,
+        )?;
+        checker.check(TABLE, "rail_loss_factor", None, self.rail_loss_factor)?;
+        checker.check(TABLE, "rail_area_cm2", None, self.rail_area_cm2)?;
+        checker.check(
+            TABLE,
+            "rail_second_moment_cm4",
+            None,
+            self.rail_second_moment_cm4,
+        )?;
+        checker.check(
+            TABLE,
+            "rail_shear_coefficient",
+            None,
+            self.rail_shear_coefficient,
+        )?;
+        checker.check(
+            TABLE,
+            "pad_stiffness_mn_per_m2",
+            None,
+            self.pad_stiffness_mn_per_m2,
+        )?;
+        checker.check(TABLE, "pad_loss_factor", None, self.pad_loss_factor)?;
+        checker.check(
+            TABLE,
+            "sleeper_mass_kg_per_m",
+            None,
+            self.sleeper_mass_kg_per_m,
+        )?;
+        checker.check(
+            TABLE,
+            "ballast_stiffness_mn_per_m2",
+            None,
+            self.ballast_stiffness_mn_per_m2,
+        )?;
+        checker.check(TABLE, "ballast_loss_factor", None, self.ballast_loss_factor)?;
+        checker.check(TABLE, "sleeper_spacing_m", None, self.sleeper_spacing_m)?;
+        Ok(())
     }
 
-    /// Fits eq. (7) to the physical track's exact receptance.
-    fn fitted(&self, physical: TrackParameters) -> Result<PreparedTrack> {
-        let [low_hz, high_hz] = self.fit_band_hz.unwrap_or(DEFAULT_FIT_BAND_HZ);
-        let band = FitBand {
-            low_hz,
-            high_hz,
-            points: fit_points(low_hz, high_hz),
-        };
-        band.validate().map_err(|e| e.within("fit_band_hz"))?;
-        let options = FitOptions {
-            order: self.fit_order.unwrap_or(DEFAULT_FIT_ORDER),
-            criterion: self.fit_criterion.unwrap_or_default(),
-            tolerance_db: self.fit_tolerance_db.unwrap_or(DEFAULT_FIT_TOLERANCE_DB),
-        };
-        if options.order < 2 {
-            return Err(Error::OutOfRange {
-                field: "fit_order".to_string(),
-                value: options.order.to_string(),
-                allowed: ">= 2 (eq. 7 needs at least one resonance)".to_string(),
-            });
+    /// The given track, in SI.
+    fn physical(&self) -> TrackParameters {
+        TrackParameters {
+            rail_youngs_modulus: self.rail_youngs_modulus_gpa * 1e9,
+            rail_shear_modulus: self.rail_shear_modulus_gpa * 1e9,
+            rail_density: self.rail_density_kg_per_m3 * 1.0,
+            rail_loss_factor: self.rail_loss_factor * 1.0,
+            rail_area: self.rail_area_cm2 * 1e-4,
+            rail_second_moment_of_area: self.rail_second_moment_cm4 * 1e-8,
+            rail_shear_coefficient: self.rail_shear_coefficient * 1.0,
+            pad_stiffness: self.pad_stiffness_mn_per_m2 * 1e6,
+            pad_loss_factor: self.pad_loss_factor * 1.0,
+            sleeper_mass: self.sleeper_mass_kg_per_m * 1.0,
+            ballast_stiffness: self.ballast_stiffness_mn_per_m2 * 1e6,
+            ballast_loss_factor: self.ballast_loss_factor * 1.0,
+            sleeper_spacing: self.sleeper_spacing_m * 1.0,
+            beam_theory: self.beam,
+            foundation: self.foundation,
         }
-        require_positive("fit_tolerance_db", options.tolerance_db, Unit::DB)?;
-        let fit = fit_track(&physical, &band, &options).map_err(|e| match e {
-            Error::FitOrderUnsupported { .. } | Error::FitInaccurate { .. } => {
-                e.within("fit_order")
-            }
-            other => other,
-        })?;
-        let state_space = if options.order <= DEFAULT_FIT_ORDER {
-            fit.receptance.state_space()
-        } else {
-            fit.modal_state_space()
-        };
-        Ok(PreparedTrack {
-            receptance: fit.receptance.clone(),
-            state_space,
-            physical: Some(physical),
-            fit: Some(fit),
-            fit_band_hz: Some([low_hz, high_hz]),
-        })
     }
+}
+
+/// Fits eq. (7) to the physical track's exact receptance.
+fn fitted(physical: TrackParameters, keys: FitKeys) -> Result<PreparedTrack> {
+    let [low_hz, high_hz] = keys.band_hz.unwrap_or(DEFAULT_FIT_BAND_HZ);
+    let band = FitBand {
+        low_hz,
+        high_hz,
+        points: fit_points(low_hz, high_hz),
+    };
+    band.validate().map_err(|e| e.within("fit_band_hz"))?;
+    let options = FitOptions {
+        order: keys.order.unwrap_or(DEFAULT_FIT_ORDER),
+        criterion: keys.criterion.unwrap_or_default(),
+        tolerance_db: keys.tolerance_db.unwrap_or(DEFAULT_FIT_TOLERANCE_DB),
+    };
+    if options.order < 2 {
+        return Err(count_error(
+            "fit_order",
+            options.order,
+            ">= 2 (eq. 7 needs at least one resonance)",
+        ));
+    }
+    let fit = fit_track(&physical, &band, &options).map_err(|e| match e {
+        Error::FitOrderUnsupported { .. } | Error::FitInaccurate { .. } => e.within("fit_order"),
+        other => other,
+    })?;
+    let state_space = if options.order <= DEFAULT_FIT_ORDER {
+        fit.receptance.state_space()
+    } else {
+        fit.modal_state_space()
+    };
+    Ok(PreparedTrack {
+        receptance: fit.receptance.clone(),
+        state_space,
+        physical: Some(physical),
+        fit: Some(fit),
+        fit_band_hz: Some([low_hz, high_hz]),
+    })
 }
 
 /// Log-spaced samples of a fit band: 100 per decade, at least 50.

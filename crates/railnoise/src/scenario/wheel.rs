@@ -2,9 +2,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
-use crate::units::{require_positive, Unit, GN_PER_M, KNS_PER_M};
+use crate::error::Result;
+use crate::scenario::ranges::{keyed, Checker};
+use crate::units::{GN_PER_M, KNS_PER_M};
 use crate::wheel::LumpedWheel;
+
+/// The table name in messages.
+const TABLE: &str = "[wheel]";
 
 /// The named wheel models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -18,72 +22,94 @@ pub enum WheelModelName {
     Chain,
 }
 
-/// The `[wheel]` table.
+/// The `[wheel]` table, by `model`; each model takes exactly its own keys.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct WheelSpec {
-    /// Wheel (rolling) radius [m]. The paper's UIC 920 mm wheel has 0.46 m.
-    pub radius_m: f64,
-    /// Which model.
-    pub model: WheelModelName,
-    /// Chain masses from the top to the contact [kg] (`model = "chain"` only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub masses_kg: Option<Vec<f64>>,
-    /// Spring stiffness between consecutive masses [GN/m] (`model = "chain"` only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub stiffnesses_gn_per_m: Option<Vec<f64>>,
-    /// Damper rate between consecutive masses [kN·s/m] (`model = "chain"` only).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub dampings_kns_per_m: Option<Vec<f64>>,
+#[serde(tag = "model", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum WheelSpec {
+    /// The two-mass wheel of Fig. 7.
+    TwoMass {
+        /// Wheel (rolling) radius [m]. The paper's UIC 920 mm wheel has 0.46 m.
+        radius_m: f64,
+    },
+    /// The three-mass simplified modal wheel of Fig. 15.
+    ThreeMass {
+        /// Wheel (rolling) radius [m].
+        radius_m: f64,
+    },
+    /// A user chain of masses, springs and dampers.
+    Chain {
+        /// Wheel (rolling) radius [m].
+        radius_m: f64,
+        /// Chain masses from the top to the contact [kg].
+        masses_kg: Vec<f64>,
+        /// Spring stiffness between consecutive masses [GN/m].
+        stiffnesses_gn_per_m: Vec<f64>,
+        /// Damper rate between consecutive masses [kN·s/m].
+        dampings_kns_per_m: Vec<f64>,
+    },
 }
 
 impl WheelSpec {
-    /// The wheel radius in metres, checked.
+    /// Which model.
+    pub fn model(&self) -> WheelModelName {
+        match self {
+            WheelSpec::TwoMass { .. } => WheelModelName::TwoMass,
+            WheelSpec::ThreeMass { .. } => WheelModelName::ThreeMass,
+            WheelSpec::Chain { .. } => WheelModelName::Chain,
+        }
+    }
+
+    /// The wheel radius as written [m].
+    pub fn radius_m(&self) -> f64 {
+        match self {
+            WheelSpec::TwoMass { radius_m }
+            | WheelSpec::ThreeMass { radius_m }
+            | WheelSpec::Chain { radius_m, .. } => *radius_m,
+        }
+    }
+
+    /// Checks every key against its range.
     ///
     /// # Errors
-    /// A non-positive radius.
-    pub fn radius(&self) -> Result<f64> {
-        require_positive("radius_m", self.radius_m, Unit::M)?;
-        Ok(self.radius_m)
+    /// The first value outside its domain or, unless allowed, its plausible range.
+    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        checker.check(TABLE, "radius_m", None, self.radius_m())?;
+        if let WheelSpec::Chain {
+            masses_kg,
+            stiffnesses_gn_per_m,
+            dampings_kns_per_m,
+            ..
+        } = self
+        {
+            checker.list(TABLE, "masses_kg", masses_kg)?;
+            checker.list(TABLE, "stiffnesses_gn_per_m", stiffnesses_gn_per_m)?;
+            checker.list(TABLE, "dampings_kns_per_m", dampings_kns_per_m)?;
+        }
+        Ok(())
     }
 
     /// The lumped wheel this table describes.
     ///
     /// # Errors
-    /// Chain keys with a preset, missing chain keys, or an invalid chain.
+    /// An invalid chain (lists of the wrong lengths, non-positive values), naming the table
+    /// and the key.
     pub fn lumped_wheel(&self) -> Result<LumpedWheel> {
-        let chain_keys = [
-            ("masses_kg", self.masses_kg.is_some()),
-            ("stiffnesses_gn_per_m", self.stiffnesses_gn_per_m.is_some()),
-            ("dampings_kns_per_m", self.dampings_kns_per_m.is_some()),
-        ];
-        match self.model {
-            WheelModelName::TwoMass | WheelModelName::ThreeMass => {
-                if let Some((key, _)) = chain_keys.iter().find(|(_, given)| *given) {
-                    return Err(Error::Inconsistent {
-                        message: format!("{key} is read only with model = \"chain\""),
-                    });
-                }
-                Ok(if self.model == WheelModelName::TwoMass {
-                    LumpedWheel::two_mass()
-                } else {
-                    LumpedWheel::three_mass()
-                })
-            }
-            WheelModelName::Chain => {
-                if let Some((key, _)) = chain_keys.iter().find(|(_, given)| !*given) {
-                    return Err(Error::Inconsistent {
-                        message: format!("model = \"chain\" needs {key}"),
-                    });
-                }
-                let scaled = |list: &Option<Vec<f64>>, unit: f64| -> Vec<f64> {
-                    list.iter().flatten().map(|v| v * unit).collect()
-                };
+        match self {
+            WheelSpec::TwoMass { .. } => Ok(LumpedWheel::two_mass()),
+            WheelSpec::ThreeMass { .. } => Ok(LumpedWheel::three_mass()),
+            WheelSpec::Chain {
+                masses_kg,
+                stiffnesses_gn_per_m,
+                dampings_kns_per_m,
+                ..
+            } => {
+                let scaled = |list: &[f64], unit: f64| list.iter().map(|v| v * unit).collect();
                 LumpedWheel::new(
-                    scaled(&self.masses_kg, 1.0),
-                    scaled(&self.stiffnesses_gn_per_m, GN_PER_M),
-                    scaled(&self.dampings_kns_per_m, KNS_PER_M),
+                    masses_kg.clone(),
+                    scaled(stiffnesses_gn_per_m, GN_PER_M),
+                    scaled(dampings_kns_per_m, KNS_PER_M),
                 )
+                .map_err(|e| keyed(TABLE, e).within(TABLE))
             }
         }
     }

@@ -112,18 +112,17 @@ impl FitBand {
     pub fn validate(&self) -> Result<()> {
         require_positive("low_hz", self.low_hz, Unit::HZ)?;
         if !(self.high_hz.is_finite() && self.high_hz > self.low_hz) {
-            return Err(Error::OutOfRange {
-                field: "high_hz".to_string(),
-                value: Unit::HZ.show(self.high_hz),
-                allowed: format!("finite and > low_hz = {}", Unit::HZ.show(self.low_hz)),
-            });
+            return Err(crate::units::limit_error(
+                "high_hz",
+                self.high_hz,
+                Unit::HZ,
+                ">",
+                "low_hz",
+                self.low_hz,
+            ));
         }
         if self.points < 2 {
-            return Err(Error::OutOfRange {
-                field: "points".to_string(),
-                value: self.points.to_string(),
-                allowed: ">= 2".to_string(),
-            });
+            return Err(crate::units::count_error("points", self.points, ">= 2"));
         }
         Ok(())
     }
@@ -234,11 +233,11 @@ fn validate_inputs(
     options: &FitOptions,
 ) -> Result<()> {
     if options.order < 2 {
-        return Err(Error::OutOfRange {
-            field: "order".to_string(),
-            value: options.order.to_string(),
-            allowed: ">= 2 (eq. 7 needs at least one resonance)".to_string(),
-        });
+        return Err(crate::units::count_error(
+            "order",
+            options.order,
+            ">= 2 (eq. 7 needs at least one resonance)",
+        ));
     }
     require_positive("tolerance_db", options.tolerance_db, Unit::DB)?;
     if frequencies_hz.len() != receptance.len() {
@@ -262,24 +261,24 @@ fn validate_inputs(
     if let Some(j) = (1..frequencies_hz.len()).find(|&j| {
         frequencies_hz[j].partial_cmp(&frequencies_hz[j - 1]) != Some(std::cmp::Ordering::Greater)
     }) {
-        return Err(Error::OutOfRange {
-            field: format!("frequencies_hz[{j}]"),
-            value: Unit::HZ.show(frequencies_hz[j]),
-            allowed: format!(
-                "> frequencies_hz[{}] = {} (increasing)",
-                j - 1,
-                Unit::HZ.show(frequencies_hz[j - 1])
-            ),
-        });
+        return Err(crate::units::limit_error(
+            &format!("frequencies_hz[{j}]"),
+            frequencies_hz[j],
+            Unit::HZ,
+            ">",
+            format!("frequencies_hz[{}]", j - 1),
+            frequencies_hz[j - 1],
+        ));
     }
     if let Some(j) = receptance
         .iter()
         .position(|r| !(r.re.is_finite() && r.im.is_finite() && r.norm() > 0.0))
     {
-        return Err(Error::OutOfRange {
-            field: format!("receptance[{j}]"),
-            value: format!("{} m/N", receptance[j]),
-            allowed: "finite and non-zero".to_string(),
+        return Err(Error::Inconsistent {
+            message: format!(
+                "receptance[{j}] = {} m/N: must be finite and non-zero",
+                receptance[j]
+            ),
         });
     }
     Ok(())

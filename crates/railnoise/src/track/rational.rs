@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::track::state_space::TrackStateSpace;
+use crate::units::Unit;
 
 /// A strictly proper rational point receptance of the track, eq. (7).
 ///
@@ -74,25 +75,29 @@ impl RationalReceptance {
         ] {
             if let Some(bad) = list.iter().find(|c| !c.is_finite()) {
                 return Err(Error::OutOfRange {
-                    field: format!("track.{name}_si"),
-                    value: format!("{bad}"),
-                    allowed: "finite coefficients".to_string(),
+                    parameter: format!("{name}_si"),
+                    value: *bad,
+                    unit: Unit::NONE,
+                    allowed: crate::error::Allowed::Finite,
                 });
             }
         }
         let static_receptance = self.static_receptance();
         if !(static_receptance.is_finite() && static_receptance > 0.0) {
-            return Err(Error::OutOfRange {
-                field: "track receptance H(0) = b_N / a_N".to_string(),
-                value: format!("{static_receptance:e} m/N"),
-                allowed: "finite and > 0 (the track must deflect under a static load)".to_string(),
+            return Err(Error::Inconsistent {
+                message: format!(
+                    "track receptance H(0) = b_N / a_N = {static_receptance:e} m/N: must be \
+                     finite and > 0 (the track must deflect under a static load)"
+                ),
             });
         }
         if let Some(pole) = self.poles()?.into_iter().find(|p| p.re >= 0.0) {
-            return Err(Error::OutOfRange {
-                field: "track receptance pole".to_string(),
-                value: format!("{:.6e} {:+.6e}i rad/s", pole.re, pole.im),
-                allowed: "in the left half-plane (Re < 0) for a stable, passive track".to_string(),
+            return Err(Error::Inconsistent {
+                message: format!(
+                    "track receptance pole {:.6e} {:+.6e}i rad/s: must be in the left \
+                     half-plane (Re < 0) for a stable, passive track",
+                    pole.re, pole.im
+                ),
             });
         }
         Ok(())

@@ -91,21 +91,13 @@ impl LumpedWheel {
             });
         }
         for (i, &m) in self.masses.iter().enumerate() {
-            require_positive(&format!("wheel masses_kg[{i}]"), m, Unit::KG)?;
+            require_positive(&format!("masses[{i}]"), m, Unit::KG)?;
         }
         for (i, &k) in self.stiffnesses.iter().enumerate() {
-            require_positive(
-                &format!("wheel stiffnesses_gn_per_m[{i}]"),
-                k,
-                Unit::GN_PER_M,
-            )?;
+            require_positive(&format!("stiffnesses[{i}]"), k, Unit::N_PER_M)?;
         }
         for (i, &c) in self.dampings.iter().enumerate() {
-            require_non_negative(
-                &format!("wheel dampings_kns_per_m[{i}]"),
-                c,
-                Unit::KNS_PER_M,
-            )?;
+            require_non_negative(&format!("dampings[{i}]"), c, Unit::N_S_PER_M)?;
         }
         Ok(())
     }
@@ -200,12 +192,9 @@ mod tests {
     #[test]
     fn bad_chains_name_the_entry() {
         let err = LumpedWheel::new(vec![600.0, -3.0], vec![5e9], vec![0.0]).unwrap_err();
-        assert!(
-            err.to_string().starts_with("wheel masses_kg[1] = -3 kg"),
-            "{err}"
-        );
+        assert!(err.to_string().starts_with("masses[1] = -3 kg"), "{err}");
         let err = LumpedWheel::new(vec![600.0, 3.0], vec![0.0], vec![0.0]).unwrap_err();
-        assert!(err.to_string().contains("stiffnesses_gn_per_m[0]"), "{err}");
+        assert!(err.to_string().contains("stiffnesses[0]"), "{err}");
         assert!(LumpedWheel::new(vec![600.0, 3.0], vec![], vec![]).is_err());
     }
 }

@@ -121,9 +121,9 @@ impl DampingRule {
     /// [`Error::OutOfRange`] naming the field.
     pub fn validate(&self) -> Result<()> {
         use crate::units::{require_non_negative, Unit};
-        require_non_negative("damping.order_0", self.order_0, Unit::NONE)?;
-        require_non_negative("damping.order_1", self.order_1, Unit::NONE)?;
-        require_non_negative("damping.higher_orders", self.higher_orders, Unit::NONE)
+        require_non_negative("loss_factor_n0", self.order_0, Unit::NONE)?;
+        require_non_negative("loss_factor_n1", self.order_1, Unit::NONE)?;
+        require_non_negative("loss_factor", self.higher_orders, Unit::NONE)
     }
 }
 

@@ -45,7 +45,7 @@ impl ModalOptions {
     /// # Errors
     /// [`Error::OutOfRange`] naming the field.
     pub fn validate(&self) -> Result<()> {
-        require_positive("frequency_limit_hz", self.frequency_limit, Unit::HZ)?;
+        require_positive("frequency_limit", self.frequency_limit, Unit::HZ)?;
         self.hub.validate()?;
         self.damping.validate()
     }

@@ -35,7 +35,7 @@ impl HubBoundary {
     /// [`Error::OutOfRange`] for a negative or non-finite mass.
     pub fn validate(&self) -> Result<()> {
         match self {
-            HubBoundary::Mass { mass } => require_non_negative("hub.mass_kg", *mass, Unit::KG),
+            HubBoundary::Mass { mass } => require_non_negative("hub_mass", *mass, Unit::KG),
             HubBoundary::Fixed | HubBoundary::Free => Ok(()),
         }
     }

@@ -35,9 +35,9 @@ impl Material {
     /// # Errors
     /// [`crate::Error::OutOfRange`] naming the offending field.
     pub fn validate(&self) -> Result<()> {
-        require_positive("young_modulus_gpa", self.young_modulus, Unit::GPA)?;
+        require_positive("youngs_modulus", self.young_modulus, Unit::PA)?;
         require_between("poisson_ratio", self.poisson_ratio, -1.0, 0.5, Unit::NONE)?;
-        require_positive("density_kg_per_m3", self.density, Unit::KG_PER_M3)
+        require_positive("density", self.density, Unit::KG_PER_M3)
     }
 
     /// Lamé constants (λ, μ) [Pa].

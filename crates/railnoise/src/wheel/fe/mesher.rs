@@ -12,7 +12,7 @@
 
 use std::collections::HashMap;
 
-use crate::error::{Error, Result};
+use crate::error::{Allowed, Error, Result};
 use crate::units::{require_positive, Unit};
 use crate::wheel::fe::mesh::Mesh;
 use crate::wheel::fe::polygon::{self, SectionPolygon};
@@ -30,17 +30,19 @@ const MAX_ELEMENTS: f64 = 200_000.0;
 /// an element came out inverted (a bug, reported rather than hidden).
 pub fn mesh(section: &SectionPolygon, element_size: f64) -> Result<Mesh> {
     section.validate()?;
-    require_positive("element_size_mm", element_size, Unit::MM)?;
+    require_positive("element_size", element_size, Unit::M)?;
     let spacing = 2.0 * element_size;
     // Three quadrilaterals per lattice triangle of area (√3/4) spacing².
     let estimate = 3.0 * section.area() / (3f64.sqrt() / 4.0 * spacing * spacing);
     if estimate > MAX_ELEMENTS {
         return Err(Error::OutOfRange {
-            field: "element_size_mm".to_string(),
-            value: Unit::MM.show(element_size),
-            allowed: format!(
-                "large enough for at most {MAX_ELEMENTS} elements (this one gives about {estimate:.0})"
-            ),
+            parameter: "element_size".to_string(),
+            value: element_size,
+            unit: Unit::M,
+            allowed: Allowed::Text(format!(
+                "large enough for at most {MAX_ELEMENTS} elements (this one gives about \
+                 {estimate:.0})"
+            )),
         });
     }
     let (outline, contact) = section.anticlockwise_with_contact();

@@ -95,27 +95,27 @@ impl WheelSection {
     /// parts do not fit.
     pub fn validate(&self) -> Result<()> {
         for (field, value) in [
-            ("tread_radius_mm", self.tread_radius),
-            ("rim_width_mm", self.rim_width),
-            ("rim_depth_mm", self.rim_depth),
-            ("web_thickness_mm", self.web_thickness),
-            ("hub_bore_radius_mm", self.hub_bore_radius),
-            ("hub_outer_radius_mm", self.hub_outer_radius),
-            ("hub_width_mm", self.hub_width),
+            ("tread_radius", self.tread_radius),
+            ("rim_width", self.rim_width),
+            ("rim_depth", self.rim_depth),
+            ("web_thickness", self.web_thickness),
+            ("hub_bore_radius", self.hub_bore_radius),
+            ("hub_outer_radius", self.hub_outer_radius),
+            ("hub_width", self.hub_width),
         ] {
-            require_positive(field, value, Unit::MM)?;
+            require_positive(field, value, Unit::M)?;
         }
         for (field, value) in [
-            ("taping_line_offset_mm", self.taping_line_offset),
-            ("flange_height_mm", self.flange_height),
-            ("flange_root_width_mm", self.flange_root_width),
-            ("flange_tip_width_mm", self.flange_tip_width),
-            ("fillet_radius_mm", self.fillet_radius),
+            ("taping_line_offset", self.taping_line_offset),
+            ("flange_height", self.flange_height),
+            ("flange_root_width", self.flange_root_width),
+            ("flange_tip_width", self.flange_tip_width),
+            ("fillet_radius", self.fillet_radius),
         ] {
-            require_non_negative(field, value, Unit::MM)?;
+            require_non_negative(field, value, Unit::M)?;
         }
-        crate::units::require_finite("web_offset_mm", self.web_offset, Unit::MM)?;
-        crate::units::require_finite("hub_offset_mm", self.hub_offset, Unit::MM)?;
+        crate::units::require_finite("web_offset", self.web_offset, Unit::M)?;
+        crate::units::require_finite("hub_offset", self.hub_offset, Unit::M)?;
         let l = self.levels();
         let f = self.fillet_radius;
         let mm = |x: f64| x * 1e3;
@@ -330,6 +330,6 @@ mod tests {
         let mut s = WheelSection::uic_920_freight();
         s.rim_depth = -0.01;
         let err = s.validate().unwrap_err().to_string();
-        assert!(err.contains("rim_depth_mm = -10 mm"), "{err}");
+        assert!(err.contains("rim_depth = -0.01 m"), "{err}");
     }
 }
