@@ -111,7 +111,14 @@ impl Unit {
     /// Formats a value already in this unit, without the symbol. Twelve significant digits
     /// hide the round-off of a unit conversion (2 mm → 0.002 m → 2.0000000000000004 mm).
     pub fn number(self, value: f64) -> String {
-        format!("{}", significant(value, 12))
+        let v = significant(value, 12);
+        // Very small and very large numbers read better with an exponent (1e-12, not
+        // 0.000000000001).
+        if v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
+            format!("{v:e}")
+        } else {
+            format!("{v}")
+        }
     }
 }
 
@@ -120,11 +127,9 @@ pub(crate) fn significant(value: f64, digits: i32) -> f64 {
     if value == 0.0 || !value.is_finite() {
         return value;
     }
-    let scale = 10f64.powi(digits - 1 - value.abs().log10().floor() as i32);
-    if !scale.is_finite() {
-        return value;
-    }
-    (value * scale).round() / scale
+    // Through decimal text, so that the result is the double nearest the rounded decimal.
+    let digits = (digits - 1).max(0) as usize;
+    format!("{value:.digits$e}").parse().unwrap_or(value)
 }
 
 fn out_of_range(parameter: &str, value: f64, unit: Unit, allowed: Allowed) -> Error {

@@ -615,6 +615,35 @@ mod tests {
     }
 
     #[test]
+    fn the_readme_lists_every_range() {
+        let readme = include_str!("../../../../README.md");
+        for r in RANGES {
+            let table = if r.table.is_empty() {
+                "(top level)".to_string()
+            } else {
+                format!("`{}`", r.table)
+            };
+            let unit = if r.unit.symbol.is_empty() {
+                String::new()
+            } else {
+                format!(" {}", r.unit.symbol)
+            };
+            let row = format!(
+                "| {table} | `{}` | {} | {}–{}{unit} |",
+                r.key,
+                match r.domain {
+                    Domain::Positive => "> 0",
+                    Domain::NonNegative => "≥ 0",
+                    Domain::Finite => "finite",
+                },
+                r.unit.number(r.low),
+                r.unit.number(r.high)
+            );
+            assert!(readme.contains(&row), "README lacks {row}");
+        }
+    }
+
+    #[test]
     fn a_value_in_the_wrong_unit_gets_a_hint() {
         let err = Checker::default()
             .check("[wheel]", "radius_m", None, 460.0)
