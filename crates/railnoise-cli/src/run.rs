@@ -3,11 +3,10 @@
 use std::path::Path;
 
 use anyhow::Result;
-use railnoise::spectrum::third_octave_bands;
 use railnoise::study::{run_cases, HistoryRows};
 use serde_json::json;
 
-use crate::load::load;
+use crate::load::{load, located};
 use crate::output::Outputs;
 use crate::report::{summary_json, summary_table, time_history_csv, time_history_plot};
 use crate::spectra::{
@@ -26,7 +25,8 @@ pub fn run(scenario: Option<&Path>, out: &Path, history: HistoryRows) -> Result<
         ))
         .into());
     }
-    let outcomes = run_cases(&loaded.cases, &third_octave_bands())?;
+    let bands = located(&loaded.source, loaded.scenario.spectra.bands())?;
+    let outcomes = located(&loaded.source, run_cases(&loaded.cases, &bands))?;
     let summary = json!({
         "scenario": loaded.source,
         "cases": outcomes.iter().map(summary_json).collect::<Result<Vec<_>>>()?,

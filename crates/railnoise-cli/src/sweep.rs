@@ -4,11 +4,10 @@ use std::path::Path;
 
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
-use railnoise::spectrum::third_octave_bands;
 use railnoise::study::{sweep as run_sweep, BandRow, SweepPoint, SweepRow};
 
 use crate::grid::parse_grid;
-use crate::load::load;
+use crate::load::{load, located};
 use crate::output::Outputs;
 use crate::plot::{render, Figure, Panel, Series};
 use crate::say;
@@ -20,19 +19,17 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
     let speeds = parse_grid(speeds_kmh, "--speeds-kmh")?;
     let loads = match loads_kn {
         Some(text) => parse_grid(text, "--loads-kn")?,
-        None => vec![loaded.scenario.vehicle.static_load_kn],
+        None => vec![loaded.scenario.vehicle()?.static_load_kn],
     };
     let total = loaded.cases.len() * loads.len() * speeds.len();
     let progress = ProgressBar::new(total as u64).with_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, {eta} to go")
             .expect("the progress template is valid"),
     );
-    let points = run_sweep(
-        &loaded.cases,
-        &speeds,
-        &loads,
-        &third_octave_bands(),
-        &|| progress.inc(1),
+    let bands = located(&loaded.source, loaded.scenario.spectra.bands())?;
+    let points = located(
+        &loaded.source,
+        run_sweep(&loaded.cases, &speeds, &loads, &bands, &|| progress.inc(1)),
     )?;
     progress.finish_and_clear();
     let mut outputs = Outputs::default();

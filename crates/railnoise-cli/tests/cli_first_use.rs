@@ -208,14 +208,101 @@ fn the_run_template_runs_as_printed_and_with_every_key_uncommented() {
     stdout_of(&["run", "g.toml", "--out", "c"], dir.path());
 }
 
-/// A template with every commented-out key line made active.
+/// A template with every commented-out key line (`# key = value`) made active.
 fn uncommented(template: &str) -> String {
+    let is_key = |rest: &str| {
+        rest.split_once(" = ").is_some_and(|(key, _)| {
+            !key.is_empty()
+                && key
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c == '_' || c.is_ascii_digit())
+        })
+    };
     template
         .lines()
         .map(|l| match l.strip_prefix("# ") {
-            Some(rest) if rest.contains(" = ") => rest,
+            Some(rest) if is_key(rest) => rest,
             _ => l,
         })
         .collect::<Vec<_>>()
         .join("\n")
+}
+
+#[test]
+fn the_track_and_wheel_modes_templates_run_with_every_key_uncommented() {
+    let dir = tempfile::tempdir().unwrap();
+    for (which, command) in [("track", "track"), ("wheel-modes", "wheel-modes")] {
+        let template = stdout_of(&["template", which], dir.path());
+        for (name, text) in [("t", template.clone()), ("u", uncommented(&template))] {
+            let file = format!("{which}-{name}.toml");
+            std::fs::write(dir.path().join(&file), text).unwrap();
+            stdout_of(
+                &[command, &file, "--out", &format!("{which}-{name}")],
+                dir.path(),
+            );
+        }
+    }
+}
+
+#[test]
+fn the_readme_shows_the_run_template_as_printed() {
+    let readme = include_str!("../../../README.md");
+    let template = include_str!("../templates/run.toml");
+    assert!(
+        readme.contains(template),
+        "README.md's scenario differs from `template run`"
+    );
+}
+
+#[test]
+fn a_step_too_coarse_for_the_bands_names_the_key_the_limit_and_the_way_out() {
+    // 50 µs is inside the RK4 stability limit (60 µs) but resolves only up to 10 kHz: the
+    // 10 kHz band's upper edge, 11 220 Hz, needs h ≤ 1/(2 · 11 220 Hz) = 44.56 µs.
+    let dir = tempfile::tempdir().unwrap();
+    let coarse = format!("{}\n[simulation]\ntime_step_us = 50.0\n", common::REFERENCE);
+    std::fs::write(dir.path().join("coarse.toml"), &coarse).unwrap();
+    let output = railnoise(&["run", "coarse.toml"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(
+        stderr.trim_end(),
+        "error: in coarse.toml: [simulation] time_step_us = 50 µs cannot resolve the 10000 Hz \
+         band (its upper edge 11220.2 Hz needs a step of at most 44.563 µs); set time_step_us to \
+         44.563 µs or less, leave it out (automatic), or set [spectra] max_band_hz below 10000 Hz"
+    );
+    assert!(!dir.path().join("out").exists());
+    let lower = format!("{coarse}[spectra]\nmax_band_hz = 8000.0\n");
+    std::fs::write(dir.path().join("lower.toml"), lower).unwrap();
+    stdout_of(&["run", "lower.toml"], dir.path());
+    let csv = std::fs::read_to_string(dir.path().join("out/equivalent_roughness.csv")).unwrap();
+    assert!(
+        csv.lines().last().unwrap().contains(",8000,"),
+        "the bands end at 8 kHz"
+    );
+}
+
+#[test]
+fn a_one_mass_wheel_gets_a_step_that_resolves_the_bands() {
+    // Without the wheel's 5 GN/m spring the automatic step 0.25/ω_max would be 60 µs; it is
+    // capped at the 44.56 µs the 10 kHz band needs.
+    let dir = tempfile::tempdir().unwrap();
+    let one_mass = replaced(
+        "model = \"two-mass\"",
+        "model = \"chain\"\nmasses_kg = [600.0]\nstiffnesses_gn_per_m = []\ndampings_kns_per_m = []",
+    )
+    .replace("static_load_kn = 100.0", "static_load_kn = 50.0");
+    std::fs::write(dir.path().join("one.toml"), one_mass).unwrap();
+    stdout_of(&["run", "one.toml"], dir.path());
+    let text = stdout_of(
+        &[
+            "sweep",
+            "one.toml",
+            "--speeds-kmh",
+            "80",
+            "--loads-kn",
+            "25,50,100",
+        ],
+        dir.path(),
+    );
+    assert!(text.contains("3 cases"), "{text}");
 }

@@ -39,7 +39,7 @@ impl ContactLaw {
         match *self {
             ContactLaw::Hertz(hertz) => HertzContact::new(hertz.constant).map(|_| ()),
             ContactLaw::Linear { stiffness } => {
-                require_positive("contact linear stiffness", stiffness, Unit::N_PER_M)
+                require_positive("linear_stiffness", stiffness, Unit::N_PER_M)
             }
         }
     }
@@ -58,6 +58,6 @@ mod tests {
         let err = ContactLaw::Linear { stiffness: 0.0 }
             .validate()
             .unwrap_err();
-        assert!(err.to_string().contains("linear stiffness"), "{err}");
+        assert!(err.to_string().contains("linear_stiffness"), "{err}");
     }
 }

@@ -54,6 +54,10 @@ pub struct SimulationOptions {
     /// Without a history and for a single revolution, stop once the response has died away
     /// after the last defect (see [`crate::interaction::settle`]); the summary is unchanged.
     pub stop_when_settled: bool,
+    /// Largest automatic step [s]: the spectra of a history resolve frequencies up to half
+    /// its sampling rate, so a run whose spectra are wanted up to f needs h ≤ 1/(2f) however
+    /// soft the system. `None`: the automatic step alone. A user step is not changed.
+    pub max_automatic_step: Option<f64>,
 }
 
 impl Default for SimulationOptions {
@@ -64,6 +68,7 @@ impl Default for SimulationOptions {
             revolutions: Revolutions::Count(1),
             record_history: true,
             stop_when_settled: false,
+            max_automatic_step: None,
         }
     }
 }
@@ -121,11 +126,16 @@ impl Simulator {
     pub fn new(system: CoupledSystem, options: SimulationOptions) -> Result<Self> {
         let target_step = match options.time_step {
             Some(step) => {
-                require_positive("simulation time_step_us", step, Unit::US)?;
+                require_positive("time_step", step, Unit::S)?;
                 stability_limit(&system, system.static_load)?.check(step)?;
                 step
             }
-            None => automatic_time_step(&system)?,
+            None => {
+                let automatic = automatic_time_step(&system)?;
+                options
+                    .max_automatic_step
+                    .map_or(automatic, |cap| automatic.min(cap))
+            }
         };
         let equilibrium = system.static_state()?;
         let settle = (options.stop_when_settled && !options.record_history)
@@ -151,7 +161,7 @@ impl Simulator {
     /// A non-positive speed; a user step beyond the stability limit at the run's peak force;
     /// divergence; no periodic state within the allowed revolutions.
     pub fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
-        require_positive("speed_kmh", speed, Unit::KMH)?;
+        require_positive("speed", speed, Unit::M_PER_S)?;
         let period = trajectory.circumference() / speed;
         let steps_per_revolution = (period / self.target_step).ceil().max(1.0) as usize;
         let grid = Grid {

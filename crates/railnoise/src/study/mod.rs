@@ -42,7 +42,10 @@ mod summary;
 mod sweep;
 
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
-pub use outcome::{run_case, run_cases, CaseOutcome, CaseSpectra, OVERALL_BAND_RANGE_HZ};
+pub use outcome::{
+    largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
+    OVERALL_BAND_RANGE_HZ,
+};
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
 pub use sweep::{sweep, SweepPoint};

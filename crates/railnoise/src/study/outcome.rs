@@ -68,11 +68,13 @@ pub struct CaseOutcome {
     pub spectra: CaseSpectra,
 }
 
-/// Runs a case at a speed [m/s] with its own options and computes its spectra in `bands`.
+/// Runs a case at a speed [m/s] with its own options and computes its spectra in `bands`;
+/// the automatic step is capped so that the history resolves them ([`resolving`]).
 ///
 /// # Errors
-/// As for [`Case::run`] and [`CaseSpectra::of`].
+/// As for [`resolving`], [`Case::run`] and [`CaseSpectra::of`].
 pub fn run_case(case: &Case, speed: f64, bands: &[Band]) -> Result<CaseOutcome> {
+    let case = &resolving(case, bands)?;
     let response = case.run(speed)?;
     let peak = response.summary.peak_force.max(case.system.static_load);
     let stability_limit = stability_limit(&case.system, peak)?.limit;
@@ -98,4 +100,38 @@ pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
         run_case(case, speed, bands)
     };
     super::map_in_order(cases, one)
+}
+
+/// The largest step [s] whose history resolves every band: 1/(2 f_upper) of the highest.
+pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
+    let upper = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
+    (upper > 0.0).then(|| 0.5 / upper)
+}
+
+/// The case with its automatic step capped so that its history resolves `bands`.
+///
+/// # Errors
+/// [`Error::TimeStepTooCoarseForBands`] for a user step too coarse for them.
+pub fn resolving(case: &Case, bands: &[Band]) -> Result<Case> {
+    let Some(largest) = largest_step_for(bands) else {
+        return Ok(case.clone());
+    };
+    if let Some(step) = case.options.time_step {
+        // The run divides a revolution into whole steps no longer than the one asked for.
+        if step > largest {
+            let band = bands.iter().max_by(|a, b| a.upper.total_cmp(&b.upper));
+            let band = band.expect("bands are not empty when a largest step exists");
+            return Err(Error::TimeStepTooCoarseForBands {
+                // Rounded to a billionth of a µs: the number as the user typed it, not its
+                // binary round trip through seconds.
+                time_step_us: (step * 1e15).round() / 1e9,
+                band_hz: band.nominal,
+                upper_edge_hz: band.upper,
+                largest_step_us: largest * 1e6,
+            });
+        }
+    }
+    let mut case = case.clone();
+    case.options.max_automatic_step = Some(largest);
+    Ok(case)
 }

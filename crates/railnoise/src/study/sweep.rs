@@ -5,6 +5,7 @@ use crate::error::Result;
 use crate::interaction::{ImpactSummary, SimulationOptions, Simulator};
 use crate::scenario::Case;
 use crate::spectrum::Band;
+use crate::study::outcome::resolving;
 use crate::study::CaseSpectra;
 use crate::units::KN;
 
@@ -46,12 +47,13 @@ pub fn sweep(
 ) -> Result<Vec<SweepPoint>> {
     let mut prepared = Vec::with_capacity(cases.len() * loads_kn.len());
     for case in cases {
+        let case = &resolving(case, bands)?;
         for &load_kn in loads_kn {
             let loaded = case.with_load(load_kn * KN)?;
             let options = SimulationOptions {
                 record_history: true,
                 stop_when_settled: false,
-                ..case.options.clone()
+                ..loaded.options.clone()
             };
             let simulator = Simulator::new(loaded.system.clone(), options)?;
             prepared.push((loaded, load_kn, simulator));
