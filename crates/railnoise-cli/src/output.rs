@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 
-use crate::plot::Figure;
 use crate::InputError;
+use railnoise_plot::Figure;
 
 /// Files to write, in memory until [`Outputs::write`].
 #[derive(Debug, Default)]

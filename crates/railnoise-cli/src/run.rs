@@ -5,14 +5,13 @@ use std::path::Path;
 use anyhow::Result;
 use railnoise::spectrum::third_octave_bands;
 use railnoise::study::{run_cases, HistoryRows};
+use railnoise_plot::{force_spectrum_plot, roughness_plot, time_history_plot};
 use serde_json::json;
 
 use crate::load::load;
 use crate::output::Outputs;
-use crate::report::{summary_json, summary_table, time_history_csv, time_history_plot};
-use crate::spectra::{
-    equivalent_roughness_csv, force_spectrum_csv, force_spectrum_plot, roughness_plot,
-};
+use crate::report::{summary_json, summary_table, time_history_csv};
+use crate::spectra::{equivalent_roughness_csv, force_spectrum_csv};
 use crate::{say, InputError};
 
 /// Runs the scenario (or the reference case) and writes its outputs to `out`; `history` says

@@ -11,8 +11,8 @@ use serde_json::{json, Value};
 
 use crate::load::load_scenario;
 use crate::output::Outputs;
-use crate::plot::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 use crate::say;
+use railnoise_plot::chart::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 
 /// Frequencies of the outputs: 10 Hz to 10 kHz, 100 per decade.
 fn frequencies() -> Vec<f64> {

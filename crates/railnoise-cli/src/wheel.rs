@@ -8,11 +8,11 @@ use railnoise::scenario::{ModalWheelSpec, WheelModelName};
 
 use crate::load::load_scenario;
 use crate::output::Outputs;
-use crate::plot::Stroke;
 use crate::say;
 use crate::wheel_receptance::{
     modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot, WheelCurve,
 };
+use railnoise_plot::Stroke;
 
 /// Runs the command: the paper's two lumped wheels, the scenario's own chain if it has one,
 /// and the modal wheel of its `[modal_wheel]` (the UIC 920 mm preset without one).

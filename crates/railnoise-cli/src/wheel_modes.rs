@@ -10,10 +10,10 @@ use railnoise::wheel::modal::{ModalWheel, ModeFamily};
 
 use crate::load::load_scenario;
 use crate::output::Outputs;
-use crate::plot::{render, Figure, Panel, Series};
 use crate::say;
-use crate::section_plot::mesh_figure;
 use crate::wheel_receptance::{modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot};
+use railnoise_plot::chart::{render, Figure, Panel, Series};
+use railnoise_plot::mesh_figure;
 
 /// The paper's wheel radius, for a run without a scenario [m].
 const DEFAULT_RADIUS: f64 = 0.46;

@@ -12,7 +12,7 @@ use railnoise::wheel::LumpedWheel;
 
 use super::markdown::{verdict, Table};
 use super::{impact_runs, Section};
-use crate::plot::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, Stroke};
+use railnoise_plot::chart::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, Stroke};
 
 const RADIUS: f64 = 0.46;
 const TAU: f64 = std::f64::consts::TAU;

@@ -9,10 +9,10 @@ use railnoise::scenario::Case;
 
 use super::impact::{case_with, summary, FLATS};
 use super::markdown::{verdict, Table};
-use crate::plot::{render_svg, Panel, Series};
-use crate::report::time_history_plot;
 use railnoise::spectrum::third_octave_bands;
 use railnoise::study::run_case;
+use railnoise_plot::chart::{render_svg, Panel, Series};
+use railnoise_plot::time_history_plot;
 
 pub(super) fn statements(text: &mut String) -> Result<()> {
     text.push_str(

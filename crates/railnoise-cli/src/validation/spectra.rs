@@ -14,8 +14,8 @@ use railnoise::study::{hybrid_bands, run_case, CaseOutcome, HybridStudy};
 
 use super::markdown::{verdict, Table};
 use super::Section;
-use crate::hybrid_check::{grid_plot, hybrid_plot};
-use crate::spectra::{force_spectrum_plot, roughness_plot};
+use railnoise_plot::{force_spectrum_plot, roughness_plot};
+use railnoise_plot::{grid_plot, hybrid_plot};
 
 const RADIUS: f64 = paper::WHEEL_RADIUS;
 

@@ -16,7 +16,7 @@ use railnoise::wheel::LumpedWheel;
 
 use super::markdown::{verdict, Table};
 use super::Section;
-use crate::plot::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, Stroke};
+use railnoise_plot::chart::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, Stroke};
 
 const RADIUS: f64 = 0.46;
 

@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use railnoise::wheel::fe::Mesh;
 
-use crate::plot::{figure, linear_ticks, Drawing, Figure, TICKS};
+use crate::chart::{figure, linear_ticks, Drawing, Figure, TICKS};
 
 /// Boundary of a nine-node element: corners 0–3 with the mid-side nodes 4–7 between them.
 const OUTLINE: [usize; 9] = [0, 4, 1, 5, 2, 6, 3, 7, 0];
