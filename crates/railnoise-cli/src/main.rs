@@ -13,7 +13,6 @@ mod spectra;
 mod sweep;
 mod template;
 mod track;
-mod validation;
 mod wheel;
 mod wheel_modes;
 mod wheel_receptance;
@@ -121,12 +120,6 @@ enum Command {
         #[arg(value_enum, default_value_t = template::Template::Run)]
         which: template::Template,
     },
-    /// Regenerate the comparison with the paper: validation.md and its figures.
-    Validation {
-        /// Directory for validation.md (figures go to its validation/ folder).
-        #[arg(long, default_value = "docs")]
-        out: PathBuf,
-    },
 }
 
 /// Which steps `railnoise run` writes to time_history.csv.
@@ -215,7 +208,6 @@ fn main() -> ExitCode {
             template::template(which);
             Ok(())
         }
-        Command::Validation { out } => validation::validation(&out),
     };
     match outcome {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,6 @@
-//! Prints the tables of `docs/wheel-modes.md`: the modes of the UIC 920 mm preset below
-//! 6 kHz and their convergence under mesh refinement.
+//! Prints the modes of the UIC 920 mm preset below 6 kHz and their convergence under mesh
+//! refinement, as markdown tables (`docs/wheel-modes.md` is generated with the same tables by
+//! `cargo run --release -p railnoise-validation -- --out docs`).
 //!
 //! `cargo run --release -p railnoise --example wheel_modes > /tmp/tables.md`; with the argument
 //! `corners`, the study of which corners limit the convergence rate instead (about 30 s).

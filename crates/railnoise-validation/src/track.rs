@@ -14,8 +14,9 @@ use railnoise::track::{
 };
 use railnoise::wheel::LumpedWheel;
 
-use super::markdown::{verdict, Table};
-use super::Section;
+use crate::claim::{Claim, Criterion};
+use crate::markdown::Table;
+use crate::Section;
 use railnoise_plot::chart::{receptance_svg, render_svg, Panel, ReceptanceCurve, Series, Stroke};
 
 const RADIUS: f64 = 0.46;
@@ -37,39 +38,74 @@ fn mismatch(
     (m.max_error_db, m.max_phase_error_deg)
 }
 
+/// Why the exact receptance may differ from Fig. 6's fit by 2.5 dB and 10°.
+const FIT_ERROR_WHY: &str = "an order-4 fit of this track misses it by 2 dB and 9° (section 2.2): \
+                             Fig. 6 can be no closer to its own track";
+
+/// Section 2: the track of Table 1 and its rational fit.
 pub fn section() -> Result<Section> {
-    let mut text = String::from("## 2. Track (paper section 3.2, Table 1, Fig. 6)\n\n");
-    let mut figures = Vec::new();
+    let mut s = Section::new("## 2. Track (paper section 3.2, Table 1, Fig. 6)");
     let track = TrackParameters::table_1();
     let paper = RationalReceptance::wu_thompson_2002();
     let exact = |f: f64| track.point_receptance(f);
     let fig6 = |f: f64| paper.receptance(TAU * f);
     let (db, deg) = mismatch(50.0, 5000.0, fig6, exact);
-    text.push_str(&format!(
+    let euler = TrackParameters {
+        beam_theory: BeamTheory::EulerBernoulli,
+        ..track.clone()
+    };
+    s.push(&format!(
         "### 2.1 The continuously supported track against the Fig. 6 fit\n\nThe exact point receptance \
          of the Table 1 track (Timoshenko rail, pad–sleeper–ballast, hysteretic loss factors; \
          closed form from the roots of the dispersion relation, checked against numerical \
          wavenumber integration to 5e-11 in the tests) differs from the paper's eq. (7) fit by at \
-         most **{db:.2} dB and {deg:.1}°** over 50–5000 Hz (limit 2.5 dB and 10°: {}). That is \
-         the paper's own fit error, so Table 1 with these modelling choices is the track behind \
-         Fig. 6. An Euler–Bernoulli rail misses by {:.1} dB at high frequency.\n\n",
-        verdict(db <= 2.5 && deg <= 10.0),
-        mismatch(50.0, 5000.0, |f| TrackParameters { beam_theory: BeamTheory::EulerBernoulli, ..track.clone() }.point_receptance(f), exact).0
+         most **{db:.2} dB and {deg:.1}°** over 50–5000 Hz. That is the paper's own fit error, so \
+         Table 1 with these modelling choices is the track behind Fig. 6. An Euler–Bernoulli rail \
+         misses by {:.1} dB at high frequency.\n\n",
+        mismatch(50.0, 5000.0, |f| euler.point_receptance(f), exact).0
     ));
-    coefficients(&mut text, &track, &paper)?;
-    statics(&mut text, &track);
-    high_orders(&mut text, &track)?;
-    time_domain(&mut text, &track)?;
-    figures.push((
-        "fig6_track_receptance.svg".into(),
+    let statement = "the eq. (7) fit of Fig. 6 describes the Table 1 track over 50–5000 Hz";
+    s.claims(vec![
+        Claim::new(
+            "2.1-table-1-magnitude",
+            "section 3.2, Table 1, Fig. 6",
+            statement,
+        )
+        .judged(
+            db,
+            format!("{db:.2} dB at most"),
+            Criterion::AtMost(2.5),
+            " dB",
+            FIT_ERROR_WHY,
+        ),
+        Claim::new(
+            "2.1-table-1-phase",
+            "section 3.2, Table 1, Fig. 6",
+            statement,
+        )
+        .judged(
+            deg,
+            format!("{deg:.1}° at most"),
+            Criterion::AtMost(10.0),
+            "°",
+            FIT_ERROR_WHY,
+        ),
+    ]);
+    s.push("\n");
+    coefficients(&mut s, &track, &paper)?;
+    statics(&mut s, &track);
+    high_orders(&mut s, &track)?;
+    time_domain(&mut s, &track)?;
+    s.figure(
+        "fig6_track_receptance.svg",
         receptance_figure(&track, &paper)?,
-    ));
-    figures.push(("track_decay_rate.svg".into(), decay_figure(&track)?));
-    text.push_str(
+    );
+    s.figure("track_decay_rate.svg", decay_figure(&track)?);
+    s.push(
         "![Track receptance](validation/fig6_track_receptance.svg)\n\n\
          ![Track decay rate](validation/track_decay_rate.svg)\n\n",
     );
-    Ok(Section { text, figures })
+    Ok(s)
 }
 
 fn fit(track: &TrackParameters, criterion: FitCriterion) -> Result<RationalFit> {
@@ -84,11 +120,11 @@ fn fit(track: &TrackParameters, criterion: FitCriterion) -> Result<RationalFit> 
 }
 
 fn coefficients(
-    text: &mut String,
+    s: &mut Section,
     track: &TrackParameters,
     paper: &RationalReceptance,
 ) -> Result<()> {
-    text.push_str(
+    s.push(
         "### 2.2 Our order-4 fit against Fig. 6\n\nOrder 4 over 50–5000 Hz, 200 log-spaced \
          samples. The paper does not say how it minimised \"the differences\"; the table shows \
          three criteria.\n\n",
@@ -146,28 +182,48 @@ fn coefficients(
     }
     table.row(errors);
     table.row(exact_errors);
-    text.push_str(&table.render());
+    s.push(&table.render());
     let sk = &fits[0].1.receptance;
     let worst = all(sk)
         .iter()
         .zip(&theirs)
         .map(|(a, b)| (a / b - 1.0).abs())
         .fold(0.0, f64::max);
-    text.push_str(&format!(
+    let sk_report = &fits[0].1.report;
+    let a1 = |f: &RationalFit| f.receptance.denominator[0];
+    s.push(&format!(
         "\nThe fixed point of Sanathanan and Koerner's linearised iteration with relative weights \
-         reproduces every coefficient of Fig. 6 within **{:.1} %** (limit 10 %: {}) and, against \
-         the exact receptance, the paper's own error profile (2.0 dB, 0.6–0.7 dB rms, 9°). The \
-         optimum of the log error is an equally good description of the track (its H is as close \
-         to Fig. 6's) but puts a₁, the sum of the four poles' bandwidths, 11 % higher: the \
-         coefficients of an order-4 fit are poorly determined and only H is well defined. The \
-         default is the criterion that reproduces the paper.\n\n",
+         reproduces every coefficient of Fig. 6 within **{:.1} %** and, against the exact \
+         receptance, the paper's own error profile ({:.1} dB, {:.2} dB rms, {:.0}° against Fig. \
+         6's {db:.1} dB and {deg:.0}°). The optimum of the log error is an equally good \
+         description of the track (its H is as close to Fig. 6's) but puts a₁, the sum of the \
+         four poles' bandwidths, {:.0} % higher: the coefficients of an order-4 fit are poorly \
+         determined and only H is well defined. The default is the criterion that reproduces the \
+         paper.\n\n",
         100.0 * worst,
-        verdict(worst <= 0.1)
+        sk_report.max_error_db,
+        sk_report.rms_error_db,
+        sk_report.max_phase_error_deg,
+        100.0 * (a1(&fits[1].1) / a1(&fits[0].1) - 1.0),
     ));
+    s.claims(vec![Claim::new(
+        "2.2-fig-6-coefficients",
+        "Fig. 6, eq. (7)",
+        "an order-4 fit of the Table 1 track over 50–5000 Hz has Fig. 6's coefficients",
+    )
+    .judged(
+        100.0 * worst,
+        format!("every coefficient within {:.1} %", 100.0 * worst),
+        Criterion::AtMost(10.0),
+        " %",
+        "the coefficients of an order-4 fit are poorly determined (a₁ moves by 10 % between \
+         equally good criteria): 10 % tells the paper's fit from any other",
+    )]);
+    s.push("\n");
     Ok(())
 }
 
-fn statics(text: &mut String, track: &TrackParameters) {
+fn statics(s: &mut Section, track: &TrackParameters) {
     let k = track.foundation_stiffness(0.0);
     let ei = Complex64::new(
         track.rail_youngs_modulus * track.rail_second_moment_of_area,
@@ -182,7 +238,7 @@ fn statics(text: &mut String, track: &TrackParameters) {
     .point_receptance(0.0);
     let timoshenko = track.point_receptance(0.0);
     let excess = timoshenko.norm() / winkler.norm() - 1.0;
-    text.push_str(&format!(
+    s.push(&format!(
         "### 2.3 Static limit\n\nAt 0 Hz the Euler–Bernoulli variant equals the Winkler-beam \
          closed form β/(2k), β⁴ = k/(4EI), to {:.1e} (complex k and EI of the damped layers). The \
          Timoshenko rail does **not** tend to β/(2k) within 2 %: it is **{:.1} %** more \
@@ -196,8 +252,8 @@ fn statics(text: &mut String, track: &TrackParameters) {
     ));
 }
 
-fn high_orders(text: &mut String, track: &TrackParameters) -> Result<()> {
-    text.push_str(
+fn high_orders(s: &mut Section, track: &TrackParameters) -> Result<()> {
+    s.push(
         "### 2.4 Beyond the paper: higher orders\n\nMinimax fits (stable, every pole above a tenth \
          of the band's lowest frequency), largest magnitude and phase error against the exact \
          receptance:\n\n",
@@ -218,7 +274,7 @@ fn high_orders(text: &mut String, track: &TrackParameters) -> Result<()> {
                 tolerance_db: 10.0,
             };
             let r = fit_track(track, &band, &options)?.report;
-            let ok = r.max_error_db <= 0.5 && r.max_phase_error_deg <= 3.0;
+            let ok = r.max_error_db <= TARGET_DB && r.max_phase_error_deg <= TARGET_DEG;
             if i == 0 {
                 reached.0 |= ok
             } else {
@@ -231,21 +287,48 @@ fn high_orders(text: &mut String, track: &TrackParameters) -> Result<()> {
         }
         table.row(row);
     }
-    text.push_str(&table.render());
-    text.push_str(&format!(
-        "\n0.5 dB and 3° over 20–5000 Hz at order ≤ 10: {}; over 100–5000 Hz: {}. Below 100 Hz the \
-         frequency-independent loss factors (η_b = 1) give the exact receptance a phase of about \
-         −30° over a nearly flat magnitude down to 0 Hz (−29° at 10 Hz). No causal system does \
-         that: a stable real rational function has a real H(0) and obeys the gain–phase relation, \
-         so it can approach that phase only with poles and zeros below the band, and poles near \
-         0 Hz make the static deflection W·H(0) meaningless. Hysteretic damping has no causal \
-         time-domain counterpart; with it, the 20 Hz end of the target is out of reach by \
-         principle, not by order.\n\n",
-        verdict(reached.0),
-        verdict(reached.1)
+    s.push(&table.render());
+    s.push("\n");
+    let statement = |band: &str| {
+        format!("a rational fit of order ≤ 10 is within {TARGET_DB} dB and {TARGET_DEG}° of the exact receptance over {band}")
+    };
+    let why =
+        "a target of railnoise beyond the paper: the accuracy of the track's one-third-octave \
+               levels that the noise model needs";
+    s.claims(vec![
+        Claim::new(
+            "2.4-order-10-from-20-hz",
+            "beyond the paper",
+            statement("20–5000 Hz"),
+        )
+        .holds(reached.0, "not reached at orders 4–10 (table)", why)
+        .known_disagreement(
+            "hysteretic damping has no causal time-domain counterpart; the 20 Hz end is out \
+                 of reach by principle, not by order (below)",
+        ),
+        Claim::new(
+            "2.4-order-10-from-100-hz",
+            "beyond the paper",
+            statement("100–5000 Hz"),
+        )
+        .holds(reached.1, "reached (table)", why),
+    ]);
+    s.push(&format!(
+        "\nBelow 100 Hz the frequency-independent loss factors (η_b = 1) give the exact receptance a \
+         phase of about −30° over a nearly flat magnitude down to 0 Hz ({:.0}° at 10 Hz). No causal \
+         system does that: a stable real rational function has a real H(0) and obeys the \
+         gain–phase relation, so it can approach that phase only with poles and zeros below the \
+         band, and poles near 0 Hz make the static deflection W·H(0) meaningless. Hysteretic \
+         damping has no causal time-domain counterpart; with it, the 20 Hz end of the target is \
+         out of reach by principle, not by order.\n\n",
+        track.point_receptance(10.0).arg().to_degrees()
     ));
     Ok(())
 }
+
+/// The accuracy asked of the higher-order fits: magnitude [dB] and phase [°].
+const TARGET_DB: f64 = 0.5;
+const TARGET_DEG: f64 = 3.0;
 
 fn peak(track: TrackStateSpace, depth: f64, length: f64, speed_kmh: f64) -> Result<f64> {
     let system = CoupledSystem::new(
@@ -262,8 +345,8 @@ fn peak(track: TrackStateSpace, depth: f64, length: f64, speed_kmh: f64) -> Resu
         .peak_force)
 }
 
-fn time_domain(text: &mut String, track: &TrackParameters) -> Result<()> {
-    text.push_str(
+fn time_domain(s: &mut Section, track: &TrackParameters) -> Result<()> {
+    s.push(
         "### 2.5 The fitted track in the time domain\n\nPeak contact force, W = 100 kN, two-mass \
          wheel:\n\n",
     );
@@ -288,8 +371,9 @@ fn time_domain(text: &mut String, track: &TrackParameters) -> Result<()> {
         "Fig. 6 [kN]",
         "own order 4",
         "order 10, 20–5000 Hz (modal form)",
-        "order 4 within 2 %",
     ]);
+    let mut claims = Vec::new();
+    let mut raised: Vec<(f64, f64)> = Vec::new();
     for (name, depth, length) in [("2 mm rounded", 2e-3, 0.121), ("2 mm new", 2e-3, 0.086)] {
         for speed in [30.0, 80.0] {
             let a = peak(fig6.clone(), depth, length, speed)?;
@@ -301,18 +385,64 @@ fn time_domain(text: &mut String, track: &TrackParameters) -> Result<()> {
                 format!("{:.1}", a / 1e3),
                 format!("{:.1} kN ({:+.2} %)", b / 1e3, 100.0 * (b / a - 1.0)),
                 format!("{:.1} kN ({:+.2} %)", c / 1e3, 100.0 * (c / a - 1.0)),
-                verdict((b / a - 1.0).abs() <= 0.02),
             ]);
+            raised.push((speed, 100.0 * (c / a - 1.0)));
+            claims.push(own_fit_claim(name, speed, a, b));
         }
     }
-    text.push_str(&table.render());
-    text.push_str(
+    s.push(&table.render());
+    s.push("\n");
+    s.claims(claims);
+    let range = |speed: f64| {
+        let r: Vec<f64> = raised
+            .iter()
+            .filter(|x| x.0 == speed)
+            .map(|x| x.1)
+            .collect();
+        let (lo, hi) = (
+            r.iter().copied().fold(f64::INFINITY, f64::min),
+            r.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        );
+        format!("{lo:.1}–{hi:.1} %")
+    };
+    s.push(&format!(
         "\nThe order-10 fit follows the exact receptance down to 20 Hz, where both order-4 fits \
-         (the paper's and ours) are 2–3 dB too compliant (their H(0) is 1.01e-8 m/N against the \
-         exact 0.76e-8 m/N): the stiffer low-frequency track raises the slow impacts at 30 km/h \
-         by about 3.5 % and the 80 km/h ones by 1–2 %.\n\n",
-    );
+         (the paper's and ours) are too compliant (their H(0) is {:.2e} m/N against the exact \
+         {:.2e} m/N): the stiffer low-frequency track raises the slow impacts at 30 km/h by {} \
+         and the 80 km/h ones by {}.\n\n",
+        RationalReceptance::wu_thompson_2002()
+            .receptance(0.0)
+            .norm(),
+        track.point_receptance(0.0).norm(),
+        range(30.0),
+        range(80.0)
+    ));
     Ok(())
+}
+
+/// Our order-4 fit gives the peak force of Fig. 6's fit: `paper` and `own` peaks [N].
+fn own_fit_claim(name: &str, speed: f64, paper: f64, own: f64) -> Claim {
+    let id = match (name, speed as u32) {
+        ("2 mm rounded", 30) => "2.5-own-fit-rounded-30",
+        ("2 mm rounded", _) => "2.5-own-fit-rounded-80",
+        (_, 30) => "2.5-own-fit-new-30",
+        _ => "2.5-own-fit-new-80",
+    };
+    Claim::new(
+        id,
+        "Fig. 6, section 4.3",
+        format!("{name} flat, {speed} km/h: our order-4 fit gives the peak force of Fig. 6's"),
+    )
+    .judged(
+        100.0 * (own / paper - 1.0),
+        format!("{:.1} kN against {:.1} kN", own / 1e3, paper / 1e3),
+        Criterion::Near {
+            target: 0.0,
+            tolerance: 2.0,
+        },
+        " %",
+        "the peak ratios of section 4.3 are quoted to two figures",
+    )
 }
 
 fn receptance_figure(track: &TrackParameters, paper: &RationalReceptance) -> Result<String> {

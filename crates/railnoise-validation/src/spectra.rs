@@ -12,8 +12,9 @@ use railnoise::scenario::{Case, Scenario};
 use railnoise::spectrum::{a_weighting_db, bands_between, Band, LineSpectrum, Reference};
 use railnoise::study::{hybrid_bands, run_case, CaseOutcome, HybridStudy};
 
-use super::markdown::{verdict, Table};
-use super::Section;
+use crate::claim::{Claim, Criterion};
+use crate::markdown::Table;
+use crate::Section;
 use railnoise_plot::{force_spectrum_plot, roughness_plot};
 use railnoise_plot::{grid_plot, hybrid_plot};
 
@@ -21,7 +22,7 @@ const RADIUS: f64 = paper::WHEEL_RADIUS;
 
 /// The IEC 61260-1 / IEC 61672-1 table the library is checked against.
 const IEC_TABLE: &str = include_str!(
-    "../../../railnoise/tests/data/iec61260_third_octave_bands_and_iec61672_A_weighting.csv"
+    "../../railnoise/tests/data/iec61260_third_octave_bands_and_iec61672_A_weighting.csv"
 );
 
 /// The reference case with a new 2 mm or rounded 2 mm flat (section 4.3) under a load [kN].
@@ -58,18 +59,20 @@ fn spectra_at(case: &Case, speed_kmh: f64) -> Result<CaseOutcome> {
     Ok(outcome)
 }
 
+/// Section 3: spectra, equivalent roughness and the hybrid method.
 pub fn section() -> Result<Section> {
-    let mut text = String::from("## 3. Force spectra, equivalent roughness and the hybrid method (sections 4.3, 5, 6.1)\n\n");
-    let mut figures = Vec::new();
-    conventions(&mut text)?;
-    linear_limit(&mut text)?;
-    roughness(&mut text, &mut figures)?;
-    hybrid(&mut text, &mut figures)?;
-    Ok(Section { text, figures })
+    let mut s = Section::new(
+        "## 3. Force spectra, equivalent roughness and the hybrid method (sections 4.3, 5, 6.1)",
+    );
+    conventions(&mut s)?;
+    linear_limit(&mut s)?;
+    roughness(&mut s)?;
+    hybrid(&mut s)?;
+    Ok(s)
 }
 
-fn conventions(text: &mut String) -> Result<()> {
-    text.push_str("### 3.1 Spectra and bands\n\n");
+fn conventions(s: &mut Section) -> Result<()> {
+    s.push("### 3.1 Spectra and bands\n\n");
     let case = flat_case(true, 100.0)?;
     let fundamental = |v: f64| v / 3.6 / (std::f64::consts::TAU * RADIUS);
     // Parseval: the bands from 1 Hz to the highest the record resolves hold every line.
@@ -117,54 +120,94 @@ fn conventions(text: &mut String) -> Result<()> {
             .map(|x| x.parse().unwrap_or(f64::NAN))
             .collect();
         let band = Band::from_index(v[0] as i32);
+        // The table's own values carry a floating-point rounding of 1e-12 relative.
+        let off = |ours: f64, table: f64| (ours - table).abs() - 1e-12 * table;
         edge = edge
-            .max((band.lower - v[3]).abs())
-            .max((band.upper - v[4]).abs())
-            .max((band.centre - v[2]).abs());
+            .max(off(band.lower, v[3]))
+            .max(off(band.upper, v[4]))
+            .max(off(band.centre, v[2]));
         // Table 3 lists the weighting at the exact mid-band frequencies under nominal labels.
         weighting = weighting.max((a_weighting_db(v[2]) - v[5]).abs());
     }
-    let mut table = Table::new(&["check", "paper / standard", "railnoise", "agrees"]);
-    table.row(vec![
-        "fundamental at 30 km/h".into(),
-        "2.88 Hz (§4.3)".into(),
-        format!("{:.4} Hz", fundamental(30.0)),
-        verdict((fundamental(30.0) - 2.88).abs() < 0.005),
+    let f30 = fundamental(30.0);
+    let f120 = fundamental(120.0);
+    s.claims(vec![
+        Claim::new(
+            "3.1-fundamental-30",
+            "section 4.3",
+            "the fundamental at 30 km/h is 2.88 Hz",
+        )
+        .judged(
+            f30,
+            format!("{f30:.4} Hz"),
+            Criterion::Near {
+                target: 2.88,
+                tolerance: 0.005,
+            },
+            " Hz",
+            "half a unit in the last of the paper's three figures",
+        ),
+        Claim::new(
+            "3.1-fundamental-120",
+            "section 4.3",
+            "the fundamental at 120 km/h is 11.5 Hz",
+        )
+        .judged(
+            f120,
+            format!("{f120:.3} Hz"),
+            Criterion::Near {
+                target: 11.5,
+                tolerance: 0.05,
+            },
+            " Hz",
+            "half a unit in the last of the paper's three figures",
+        ),
+        Claim::new(
+            "3.1-parseval",
+            "Parseval's theorem",
+            "the band mean squares and the lines above the bands sum to the record's mean square",
+        )
+        .judged(
+            parseval,
+            format!("{parseval:.1e} relative"),
+            Criterion::AtMost(1e-9),
+            "",
+            "relative; rounding of sums over some 10⁵ samples stays far below 1e-9",
+        ),
+        Claim::new(
+            "3.1-iec-61260-bands",
+            "IEC 61260-1",
+            "one-third-octave centres and edges, 10 Hz–20 kHz, as the standard's table",
+        )
+        .judged(
+            edge,
+            format!("within {edge:.1e} Hz"),
+            Criterion::AtMost(5e-5),
+            " Hz",
+            "half a unit in the table's fourth decimal",
+        ),
+        Claim::new(
+            "3.1-iec-61672-a-weighting",
+            "IEC 61672-1 Table 3",
+            "A-weighting at the mid-band frequencies as the standard's table",
+        )
+        .judged(
+            weighting,
+            format!("within {weighting:.3} dB"),
+            Criterion::AtMost(0.1),
+            " dB",
+            "the table gives 0.1 dB",
+        ),
     ]);
-    table.row(vec![
-        "fundamental at 120 km/h".into(),
-        "11.5 Hz (§4.3)".into(),
-        format!("{:.3} Hz", fundamental(120.0)),
-        verdict((fundamental(120.0) - 11.5).abs() < 0.05),
-    ]);
-    table.row(vec![
-        "Parseval: band mean squares + lines above the bands vs the record's mean square".into(),
-        "equal".into(),
-        format!("{parseval:.1e} relative"),
-        verdict(parseval < 1e-9),
-    ]);
-    table.row(vec![
-        "band centres and edges, 10 Hz–20 kHz".into(),
-        "IEC 61260-1 (table to 4 decimals)".into(),
-        format!("within {edge:.1e} Hz"),
-        verdict(edge < 1e-4),
-    ]);
-    table.row(vec![
-        "A-weighting at the mid-band frequencies".into(),
-        "IEC 61672-1 Table 3 (0.1 dB)".into(),
-        format!("within {weighting:.3} dB"),
-        verdict(weighting <= 0.1),
-    ]);
-    text.push_str(&table.render());
-    text.push_str("\nLine spectra are one-sided rms values of the harmonics of one revolution; conventions in `docs/model.md` §6.\n\n");
+    s.push("\nLine spectra are one-sided rms values of the harmonics of one revolution; conventions in `docs/model.md` §6.\n\n");
     Ok(())
 }
 
-fn linear_limit(text: &mut String) -> Result<()> {
-    text.push_str(
+fn linear_limit(s: &mut Section) -> Result<()> {
+    s.push(
         "### 3.2 Linear limit\n\nA linear contact spring (k_H at 100 kN) and a 0.1 mm flat: contact is \
          never lost, so the time-domain force must be eq. (9) of its own input x₀. Worst band \
-         difference over 20–2000 Hz:\n\n",
+         difference over 20–2000 Hz.\n\n",
     );
     let case = flat_case(false, 100.0)?;
     let stiffness = case.system.contact.linearised_stiffness(100e3)?;
@@ -178,12 +221,7 @@ fn linear_limit(text: &mut String) -> Result<()> {
     )?;
     let interaction = LinearInteraction::of_system(&system)?;
     let bands = bands_between(20.0, 2000.0);
-    let mut table = Table::new(&[
-        "speed",
-        "worst |time domain − eq. (9)|",
-        "band",
-        "within 0.1 dB",
-    ]);
+    let mut claims = Vec::new();
     for speed_kmh in [30.0, 80.0, 160.0] {
         let options = SimulationOptions {
             revolutions: Revolutions::UntilPeriodic {
@@ -208,15 +246,27 @@ fn linear_limit(text: &mut String) -> Result<()> {
                 )
             })
             .fold((0.0, 0.0), |w, d| if d.0 > w.0 { d } else { w });
-        table.row(vec![
-            format!("{speed_kmh} km/h"),
-            format!("{error:.1e} dB"),
-            format!("{band} Hz"),
-            verdict(error < 0.1),
-        ]);
+        claims.push(
+            Claim::new(
+                match speed_kmh as u32 {
+                    30 => "3.2-linear-limit-30",
+                    80 => "3.2-linear-limit-80",
+                    _ => "3.2-linear-limit-160",
+                },
+                "eq. (9)",
+                format!("{speed_kmh} km/h: without loss of contact the time-domain force is eq. (9) of its input"),
+            )
+            .judged(
+                error,
+                format!("worst {error:.1e} dB ({band} Hz band)"),
+                Criterion::Below(0.1),
+                " dB",
+                "well below the differences the paper discusses",
+            ),
+        );
     }
-    text.push_str(&table.render());
-    text.push('\n');
+    s.claims(claims);
+    s.push("\n");
     Ok(())
 }
 
@@ -243,8 +293,8 @@ fn difference_range(bands: &[RoughnessBand], low: f64, high: f64) -> ((f64, f64)
     (min, max)
 }
 
-fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> {
-    text.push_str(
+fn roughness(s: &mut Section) -> Result<()> {
+    s.push(
         "### 3.3 Force spectra and equivalent roughness (Figs. 12, 18, 19)\n\nNew 2 mm flat, 100 kN, \
          Fig. 6 track; R_eq = −F(α^W + α^C + α^R) (eq. 10) with the receptances of the \
          time-domain model, so that a linear run returns its input.\n\n",
@@ -266,34 +316,74 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
     let overall = |s: &CaseOutcome| {
         s.spectra.overall.equivalent_roughness_db - s.spectra.overall.trajectory_db
     };
-    let mut table = Table::new(&["statement (section 6.1)", "railnoise", "agrees"]);
-    table.row(vec![
-        "30 km/h: R_eq very similar to x₀ (within 1 dB, 50–2500 Hz)".into(),
+    let range = |(low, high): ((f64, f64), (f64, f64))| {
         format!(
             "{:+.2} dB ({} Hz) to {:+.2} dB ({} Hz)",
-            low30.0, low30.1, high30.0, high30.1
+            low.0, low.1, high.0, high.1
+        )
+    };
+    let similar = low30.0.abs().max(high30.0.abs());
+    let below =
+        "\"about 3–5 dB\" is the trend of Fig. 19; single bands may scatter 1 dB above and 4 dB \
+                 below it";
+    s.claims(vec![
+        Claim::new(
+            "3.3-req-30-similar",
+            "section 6.1, Fig. 19",
+            "30 km/h: R_eq is very similar to x₀ (bands 50–2500 Hz)",
+        )
+        .judged(
+            similar,
+            range((low30, high30)),
+            Criterion::Below(1.0),
+            " dB",
+            "\"very similar\" taken as within 1 dB in every band",
         ),
-        verdict(low30.0 >= -1.0 && high30.0 <= 1.0),
-    ]);
-    table.row(vec![
-        "80 km/h: R_eq about 3–5 dB below x₀ (2–9 dB in every band, 50–5000 Hz)".into(),
-        format!(
-            "{:+.2} dB ({} Hz) to {:+.2} dB ({} Hz)",
-            low80.0, low80.1, high80.0, high80.1
+        Claim::new(
+            "3.3-req-80-below-at-most",
+            "section 6.1, Fig. 19",
+            "80 km/h: R_eq is about 3–5 dB below x₀ (bands 50–5000 Hz, the band closest to x₀)",
+        )
+        .judged(
+            high80.0,
+            range((low80, high80)),
+            Criterion::AtMost(-2.0),
+            " dB",
+            below,
         ),
-        verdict(low80.0 >= -9.0 && high80.0 <= -2.0),
-    ]);
-    table.row(vec![
-        "80 km/h, overall 20–5000 Hz: 3–6 dB below".into(),
-        format!(
-            "R_eq {:.1}, x₀ {:.1} dB re 1 µm: {:+.2} dB",
-            s80.spectra.overall.equivalent_roughness_db,
-            s80.spectra.overall.trajectory_db,
-            overall(s80)
+        Claim::new(
+            "3.3-req-80-below-at-least",
+            "section 6.1, Fig. 19",
+            "80 km/h: R_eq is about 3–5 dB below x₀ (bands 50–5000 Hz, the band furthest below x₀)",
+        )
+        .judged(
+            low80.0,
+            range((low80, high80)),
+            Criterion::AtLeast(-9.0),
+            " dB",
+            below,
         ),
-        verdict(overall(s80) <= -3.0 && overall(s80) >= -6.0),
+        Claim::new(
+            "3.3-req-80-overall",
+            "section 6.1",
+            "80 km/h, overall level 20–5000 Hz: R_eq 3–6 dB below x₀",
+        )
+        .judged(
+            overall(s80),
+            format!(
+                "R_eq {:.1}, x₀ {:.1} dB re 1 µm: {:+.2} dB",
+                s80.spectra.overall.equivalent_roughness_db,
+                s80.spectra.overall.trajectory_db,
+                overall(s80)
+            ),
+            Criterion::Interval {
+                low: -6.0,
+                high: -3.0,
+            },
+            " dB",
+            "the paper's range",
+        ),
     ]);
-    text.push_str(&table.render());
     let mut trend = Table::new(&[
         "speed",
         "force, 50 Hz band [dB re 1 N]",
@@ -315,7 +405,7 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
             format!("{:+.2} dB", overall(s)),
         ]);
     }
-    text.push_str(&format!(
+    s.push(&format!(
         "\nAs in Fig. 12, the force below 100 Hz falls with speed and the force above 2 kHz rises, the \
          main components lying at 100–1000 Hz; the equivalent roughness falls below the input as \
          loss of contact grows:\n\n{}\n![Force spectra, new flat](validation/fig12_force_new.svg)\n\n\
@@ -324,22 +414,22 @@ fn roughness(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<(
          ![Equivalent roughness at 80 km/h](validation/fig19_roughness_80.svg)\n\n",
         trend.render()
     ));
-    figures.push((
-        "fig12_force_new.svg".into(),
+    s.figure(
+        "fig12_force_new.svg",
         force_spectrum_plot(&new_spectra)?.svg,
-    ));
-    figures.push((
-        "fig12_force_rounded.svg".into(),
+    );
+    s.figure(
+        "fig12_force_rounded.svg",
         force_spectrum_plot(&rounded_spectra)?.svg,
-    ));
-    figures.push((
-        "fig19_roughness_30.svg".into(),
+    );
+    s.figure(
+        "fig19_roughness_30.svg",
         roughness_plot(std::slice::from_ref(&new_spectra[0]))?.svg,
-    ));
-    figures.push((
-        "fig19_roughness_80.svg".into(),
+    );
+    s.figure(
+        "fig19_roughness_80.svg",
         roughness_plot(std::slice::from_ref(&new_spectra[2]))?.svg,
-    ));
+    );
     Ok(())
 }
 
@@ -350,8 +440,8 @@ fn worst_error(c: &HybridComparison) -> (f64, f64) {
     })
 }
 
-fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> {
-    text.push_str(
+fn hybrid(s: &mut Section) -> Result<()> {
+    s.push(
         "### 3.4 The hybrid method against direct integration (section 5.3, Figs. 16, 17)\n\nWheel \
          velocity at the contact, one-third octaves, dB re 1e-9 m/s. Direct: eq. (8) with the \
          three-mass wheel. Hybrid: the two-mass wheel's force → R_eq → eq. (9) with the \
@@ -375,31 +465,32 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
     let below = in_band(25.0, 800.0)
         .map(|b| b.correction_db().abs())
         .fold(0.0, f64::max);
-    let mut table = Table::new(&[
-        "Fig. 16 (new 2 mm flat, 50 kN, 80 km/h)",
-        "paper",
-        "railnoise",
-        "agrees",
+    s.claims(vec![
+        Claim::new("3.4-fig16-agree", "section 5.3, Fig. 16", "new 2 mm flat, 50 kN, 80 km/h: direct and hybrid agree closely in every band 25–5000 Hz")
+            .judged(
+                worst,
+                format!("at most {worst:.2} dB ({at} Hz band)"),
+                Criterion::Below(1.0),
+                " dB",
+                "\"agree closely\": half the 2 dB the paper allows over its grid",
+            ),
+        Claim::new("3.4-fig16-resonance-correction", "section 5.3, Fig. 16", "the correction hybrid − two-mass reaches up to 12 dB in the resonance band")
+            .judged(
+                resonance,
+                format!("{resonance:.1} dB (1600 Hz band)"),
+                Criterion::AtLeast(8.0),
+                " dB",
+                "\"up to 12 dB\" is read from Fig. 16; 8 dB keeps the correction large",
+            ),
+        Claim::new("3.4-fig16-small-below-1khz", "section 5.3, Fig. 16", "the correction is small below 1 kHz (bands 25–800 Hz)")
+            .judged(
+                below,
+                format!("at most {below:.2} dB"),
+                Criterion::Below(1.0),
+                " dB",
+                "\"small\" taken as less than 1 dB",
+            ),
     ]);
-    table.row(vec![
-        "direct − hybrid, every band 25–5000 Hz".into(),
-        "agree closely".into(),
-        format!("at most {worst:.2} dB ({at} Hz band)"),
-        verdict(worst <= 1.0),
-    ]);
-    table.row(vec![
-        "correction hybrid − two-mass in the resonance band".into(),
-        "up to 12 dB".into(),
-        format!("{resonance:.1} dB (1600 Hz band)"),
-        verdict(resonance >= 8.0),
-    ]);
-    table.row(vec![
-        "correction below 1 kHz (bands 25–800 Hz)".into(),
-        "small".into(),
-        format!("at most {below:.2} dB"),
-        verdict(below < 1.0),
-    ]);
-    text.push_str(&table.render());
     let grid: Vec<HybridComparison> = paper::fig17_grid()
         .iter()
         .map(|c| hybrid_check(&models, c, &bands))
@@ -411,9 +502,11 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
         "revolutions",
     ]);
     let mut overall = 0.0f64;
+    let mut worst_bands = Vec::new();
     for c in &grid {
         let (e, b) = worst_error(c);
         overall = overall.max(e);
+        worst_bands.push(b);
         grid_table.row(vec![
             c.label.clone(),
             format!("{e:.2} dB"),
@@ -421,26 +514,53 @@ fn hybrid(text: &mut String, figures: &mut Vec<(String, String)>) -> Result<()> 
             format!("{}", c.revolutions[0].max(c.revolutions[1])),
         ]);
     }
-    text.push_str(&format!(
-        "\nOver the Fig. 17 grid the error is at most **{overall:.2} dB** (limit 2 dB: {}):\n\n{}\n\
-         The paper finds the only significant error in the band of the lightly damped resonance, \
-         below 2 dB. Here the error stays below 0.5 dB in every band of every case and is largest \
-         in the 1250–3150 Hz bands, usually the 2000 Hz band, where the direct response has its \
-         trough above the resonance (a small absolute difference on a low level); the paper's \
-         larger resonance-band error is not reproduced. An unsettled record is one explanation: \
-         with a single revolution from rest the errors below 1.25 kHz reach 0.5 dB at 160 km/h.\n\n\
-         ![Fig. 16](validation/fig16_hybrid.svg)\n\n![Fig. 17](validation/fig17_hybrid_grid.svg)\n\n",
-        verdict(overall < 2.0),
+    let (low_band, high_band) = (
+        worst_bands.iter().copied().fold(f64::INFINITY, f64::min),
+        worst_bands.iter().copied().fold(0.0, f64::max),
+    );
+    let in_resonance = worst_bands.iter().filter(|&&b| b == 1600.0).count();
+    s.push(&format!(
+        "\nOver the Fig. 17 grid the error is at most **{overall:.2} dB**:\n\n{}\n",
         grid_table.render()
+    ));
+    s.claims(vec![
+        Claim::new("3.4-fig17-below-2db", "section 5.3, Fig. 17", "over the grid the error is below 2 dB in every band")
+            .judged(
+                overall,
+                format!("at most {overall:.2} dB"),
+                Criterion::Below(2.0),
+                " dB",
+                "the paper's own bound",
+            ),
+        Claim::new("3.4-fig17-resonance-band", "section 5.3, Fig. 17", "the only significant error is in the band of the lightly damped resonance (1600 Hz)")
+            .holds(
+                in_resonance * 2 > grid.len(),
+                format!(
+                    "largest in the 1600 Hz band in {in_resonance} of {} cases; largest bands {low_band}–{high_band} Hz",
+                    grid.len()
+                ),
+                "the band of the largest error in most cases",
+            )
+            .known_disagreement(
+                "the error is largest where the direct response has its trough above the \
+                 resonance, a small absolute difference on a low level; an unsettled record is one \
+                 explanation of the paper's larger resonance-band error",
+            ),
+    ]);
+    s.push(&format!(
+        "\nThe paper finds the only significant error in the band of the lightly damped resonance, \
+         below 2 dB. Here the error is at most {overall:.2} dB in every band of every case and is \
+         largest in the {low_band}–{high_band} Hz bands, where the direct response has its trough \
+         above the resonance (a small absolute difference on a low level); the paper's larger \
+         resonance-band error is not reproduced. An unsettled record is one explanation: with a \
+         single revolution from rest the errors below 1.25 kHz grow, most at 160 km/h.\n\n\
+         ![Fig. 16](validation/fig16_hybrid.svg)\n\n![Fig. 17](validation/fig17_hybrid_grid.svg)\n\n",
     ));
     let study = |comparisons| HybridStudy {
         models: models.clone(),
         comparisons,
     };
-    figures.push((
-        "fig16_hybrid.svg".into(),
-        hybrid_plot(&study(vec![fig16]))?.svg,
-    ));
-    figures.push(("fig17_hybrid_grid.svg".into(), grid_plot(&study(grid))?.svg));
+    s.figure("fig16_hybrid.svg", hybrid_plot(&study(vec![fig16]))?.svg);
+    s.figure("fig17_hybrid_grid.svg", grid_plot(&study(grid))?.svg);
     Ok(())
 }
