@@ -512,7 +512,7 @@ const NOT_DONE: &str = r#"## Not done here
 - The wheel's rotation (gyroscopic splitting of the n ≥ 1 pairs) and the coupling of the
   wheel with the axle's own flexibility.
 - A residual (static) correction for modes above the limit: the modal sum is truncated at the
-  limit, as in the brief; near 6 kHz the truncated modes' stiffness-like contribution is
+  limit, as in section 6.2 (the modes up to 6 kHz); near 6 kHz the truncated modes' stiffness-like contribution is
   missing. (A point force on a 3D solid has no finite static compliance, so such a correction
   needs the contact patch size.)
 - Curved element edges: polygonal outlines only (fillets are 4-segment polygons).
