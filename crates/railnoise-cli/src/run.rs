@@ -4,14 +4,13 @@ use std::path::Path;
 
 use anyhow::Result;
 use railnoise::study::{run_cases, HistoryRows};
+use railnoise_plot::{force_spectrum_plot, roughness_plot, time_history_plot};
 use serde_json::json;
 
 use crate::load::{load, located};
 use crate::output::Outputs;
-use crate::report::{summary_json, summary_table, time_history_csv, time_history_plot};
-use crate::spectra::{
-    equivalent_roughness_csv, force_spectrum_csv, force_spectrum_plot, roughness_plot,
-};
+use crate::report::{summary_json, summary_table, time_history_csv};
+use crate::spectra::{equivalent_roughness_csv, force_spectrum_csv};
 use crate::{say, InputError};
 
 /// Runs the scenario (or the reference case) and writes its outputs to `out`; `history` says
