@@ -5,8 +5,8 @@ use std::path::Path;
 
 use anyhow::Result;
 use railnoise::scenario::{PreparedTrack, TrackModelName, TrackSpec};
-use railnoise::track::decay::{track_decay_rate, wave_decay_rate};
 use railnoise::track::{mismatch, FitBand, RationalReceptance, TrackParameters};
+use railnoise::track::{track_decay_rate, wave_decay_rate};
 use serde_json::{json, Value};
 
 use crate::load::{load_scenario, located};

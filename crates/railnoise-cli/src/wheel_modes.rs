@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
-use railnoise::wheel::modal::{ModalWheel, ModeFamily};
+use railnoise::wheel::{ModalWheel, ModeFamily};
 
 use crate::load::{load_scenario, located};
 use crate::output::Outputs;

@@ -420,7 +420,11 @@ fn a_band_the_time_step_cannot_resolve_is_refused() {
     refused(
         &coarse,
         &[],
-        &["10000 Hz band reaches 11220.2 Hz", "shorter time step"],
+        &[
+            "cannot resolve the 10000 Hz band",
+            "at most 44.563 µs",
+            "[spectra] max_band_hz",
+        ],
     );
 }
 

@@ -5,8 +5,8 @@ use std::f64::consts::TAU;
 use anyhow::Result;
 use num_complex::Complex64;
 use railnoise::spectrum::log_spaced;
-use railnoise::wheel::modal::{ContactDirection, ModalWheel};
 use railnoise::wheel::LumpedWheel;
+use railnoise::wheel::{ContactDirection, ModalWheel};
 
 use crate::chart::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 

@@ -3,7 +3,7 @@
 
 use anyhow::Result;
 use railnoise::contact::{ContactGeometry, HertzMethod};
-use railnoise::geometry::envelope::{rolling_circle, SampledProfile};
+use railnoise::geometry::{rolling_circle, SampledProfile};
 use railnoise::geometry::{ChordFlat, Defect, ParabolicFlat, RailDip, WheelTrajectory};
 use railnoise::interaction::{ImpactSummary, SimulationOptions, Simulator};
 use railnoise::scenario::{Case, Scenario};

@@ -2,8 +2,7 @@
 
 use anyhow::Result;
 use railnoise::interaction::{
-    automatic_time_step, time_step::STEP_PER_INVERSE_OMEGA, ImpactSummary, SimulationOptions,
-    Simulator,
+    automatic_time_step, ImpactSummary, SimulationOptions, Simulator, STEP_PER_INVERSE_OMEGA,
 };
 use railnoise::scenario::Case;
 

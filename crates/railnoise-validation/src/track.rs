@@ -7,11 +7,11 @@ use num_complex::Complex64;
 use railnoise::contact::HertzContact;
 use railnoise::geometry::{Defect, ParabolicFlat, WheelTrajectory};
 use railnoise::interaction::{CoupledSystem, SimulationOptions, Simulator};
-use railnoise::track::decay::{track_decay_rate, wave_decay_rate};
 use railnoise::track::{
     fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, RationalFit, RationalReceptance,
     TrackParameters, TrackStateSpace,
 };
+use railnoise::track::{track_decay_rate, wave_decay_rate};
 use railnoise::wheel::LumpedWheel;
 
 use crate::claim::{Claim, Criterion};

@@ -7,7 +7,7 @@ use anyhow::Result;
 use railnoise::wheel::fe::{
     mesh, modal_analysis, HubBoundary, Material, ModalOptions, WheelSection,
 };
-use railnoise::wheel::modal::{ModalWheel, ModeFamily};
+use railnoise::wheel::{ModalWheel, ModeFamily};
 
 use crate::markdown::Table;
 use crate::report::REGENERATE;
@@ -341,7 +341,7 @@ fn intro() -> String {
          the doc comment of `railnoise::wheel::modal`.\n\n\
          ```rust\n\
          use railnoise::wheel::fe::{{mesh, modal_analysis, Material, ModalOptions, WheelSection}};\n\
-         use railnoise::wheel::modal::ContactDirection;\n\n\
+         use railnoise::wheel::ContactDirection;\n\n\
          let section = WheelSection::uic_920_freight().outline()?;      // or any SectionPolygon\n\
          let wheel = modal_analysis(&mesh(&section, 0.01)?, &Material::steel(), &ModalOptions::default())?;\n\
          let alpha = wheel.receptance(omega, ContactDirection::Radial, ContactDirection::Radial);\n\

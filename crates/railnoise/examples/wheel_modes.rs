@@ -8,7 +8,7 @@
 use railnoise::wheel::fe::{
     mesh, modal_analysis, HubBoundary, Material, ModalOptions, WheelSection,
 };
-use railnoise::wheel::modal::{ModalWheel, ModeFamily};
+use railnoise::wheel::{ModalWheel, ModeFamily};
 use railnoise::Result;
 
 fn family(f: ModeFamily) -> &'static str {

@@ -45,7 +45,7 @@
 //! ```
 
 pub mod contact;
-pub mod error;
+mod error;
 pub mod geometry;
 pub mod hybrid;
 pub mod interaction;

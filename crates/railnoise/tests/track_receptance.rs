@@ -26,6 +26,7 @@ fn spectrum(track: &TrackParameters, frequency_hz: f64, k: f64) -> Complex64 {
     let sleeper = match track.foundation {
         Foundation::PadSleeperBallast => track.sleeper_mass * w * w,
         Foundation::Winkler => 0.0,
+        other => panic!("no independent receptance for {other:?}"),
     };
     let foundation = 1.0 / (1.0 / pad + 1.0 / (ballast - sleeper));
     let ei = c(
@@ -49,6 +50,7 @@ fn spectrum(track: &TrackParameters, frequency_hz: f64, k: f64) -> Complex64 {
             let m22 = ei * k * k + kga - rotary;
             m22 / (m11 * m22 - m12 * m21)
         }
+        other => panic!("no independent receptance for {other:?}"),
     }
 }
 
@@ -62,6 +64,7 @@ fn asymptote(track: &TrackParameters, frequency_hz: f64) -> (Complex64, Complex6
     let sleeper = match track.foundation {
         Foundation::PadSleeperBallast => track.sleeper_mass * w * w,
         Foundation::Winkler => 0.0,
+        other => panic!("no independent receptance for {other:?}"),
     };
     let net = 1.0 / (1.0 / pad + 1.0 / (ballast - sleeper))
         - track.rail_density * track.rail_area * w * w;
@@ -82,6 +85,7 @@ fn asymptote(track: &TrackParameters, frequency_hz: f64) -> (Complex64, Complex6
             let c2 = ei * net - kga * (kga - q);
             (ei / c4, q / c4 - ei * c2 / (c4 * c4))
         }
+        other => panic!("no independent receptance for {other:?}"),
     }
 }
 

@@ -5,7 +5,7 @@ mod common;
 
 use common::RADIUS;
 use proptest::prelude::*;
-use railnoise::geometry::envelope::{rolling_circle, SampledProfile};
+use railnoise::geometry::{rolling_circle, SampledProfile};
 use railnoise::geometry::{ChordFlat, ParabolicFlat, RailDip};
 
 /// The envelope of a profile sampled at 0.01 mm over [start, end], at `points` wheel-centre

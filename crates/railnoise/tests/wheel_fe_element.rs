@@ -8,7 +8,7 @@ use common::wheel_fe::{distorted_patch, options, preset_mesh};
 use faer::linalg::solvers::Solve;
 use faer::Mat;
 use railnoise::wheel::fe::{assemble, modal_analysis, HubBoundary, Material};
-use railnoise::wheel::modal::ContactDirection;
+use railnoise::wheel::ContactDirection;
 
 // ---------------------------------------------------------------------------------------
 // Element: the patch test.
@@ -85,7 +85,7 @@ fn free_wheel_has_its_rigid_body_modes_at_zero_frequency() {
         &options(2, 1000.0, HubBoundary::Free),
     )
     .unwrap();
-    let by_order = |n: u32| -> Vec<&railnoise::wheel::modal::WheelMode> {
+    let by_order = |n: u32| -> Vec<&railnoise::wheel::WheelMode> {
         wheel.modes.iter().filter(|md| md.order == n).collect()
     };
     let first_flexible = wheel

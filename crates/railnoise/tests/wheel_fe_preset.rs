@@ -8,7 +8,7 @@ use common::wheel_fe::{distorted_patch, frequencies, options, preset_mesh};
 use railnoise::wheel::fe::{
     mesh, modal_analysis, HubBoundary, Material, ModalOptions, SectionPolygon, WheelSection,
 };
-use railnoise::wheel::modal::{ContactDirection, ModalWheel, ModeFamily};
+use railnoise::wheel::{ContactDirection, ModalWheel, ModeFamily};
 use railnoise::Error;
 
 // ---------------------------------------------------------------------------------------

@@ -7,7 +7,7 @@ use std::f64::consts::PI;
 use common::wheel_fe::{frequencies, options, preset_mesh};
 use faer::Mat;
 use railnoise::wheel::fe::{mesh, modal_analysis, HubBoundary, Material, SectionPolygon};
-use railnoise::wheel::modal::{ModalWheel, ModeFamily};
+use railnoise::wheel::{ModalWheel, ModeFamily};
 
 // ---------------------------------------------------------------------------------------
 // Mesh convergence.

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::contact::elliptic::complete_integrals;
+use crate::contact::complete_integrals;
 use crate::error::Result;
 use crate::units::{require_between, require_positive, Unit};
 
@@ -84,6 +84,7 @@ impl HertzContact {
 /// How C_H follows from the contact geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum HertzMethod {
     /// The circular contact of equal area: C_H = (4/3) E* √R_e with R_e = √(R′R″)
     /// (Johnson, Contact Mechanics, eq. 4.33, with the ellipticity corrections set to 1).

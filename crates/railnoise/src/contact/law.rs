@@ -9,6 +9,7 @@ use crate::units::{require_positive, Unit};
 /// The force law of the contact spring, both with loss of contact (f = 0 for δ ≤ 0).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case", deny_unknown_fields)]
+#[non_exhaustive]
 pub enum ContactLaw {
     /// Eq. (8c): f = C_H δ^{3/2}.
     Hertz(HertzContact),

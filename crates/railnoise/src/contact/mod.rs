@@ -1,9 +1,10 @@
 //! The wheel/rail contact (section 3.1, eq. 8c): the Hertz law, its constant from the contact
 //! geometry, its linearisation for eq. (9), and the choice of force law in the time domain.
 
-pub mod elliptic;
-pub mod hertz;
-pub mod law;
+mod elliptic;
+mod hertz;
+mod law;
 
+pub use elliptic::complete_integrals;
 pub use hertz::{ContactGeometry, HertzContact, HertzMethod};
 pub use law::ContactLaw;

@@ -12,7 +12,7 @@
 //! outside them. On each linear piece the bracket is convex in z, so its minimum has a closed
 //! form: the envelope is exact for the sampled profile, not a search on a grid.
 
-use crate::geometry::table::TabulatedTrajectory;
+use crate::geometry::TabulatedTrajectory;
 
 /// A profile depth sampled at strictly increasing positions, zero outside the samples.
 #[derive(Debug, Clone, PartialEq)]

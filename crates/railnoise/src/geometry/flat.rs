@@ -19,6 +19,7 @@ pub const NEW_FLAT_LENGTH_TOLERANCE: f64 = 0.05;
 /// Which expression gives the trajectory of a new flat.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum NewFlatForm {
     /// Eq. (2), the small-angle form x₀ = z₀²/2r; with a given length, eq. (4) as the paper
     /// uses for its 86 mm new flat (section 4.3).

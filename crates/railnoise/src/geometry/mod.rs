@@ -12,21 +12,27 @@
 //! | rail dip | eqs. (6) | eq. (5) |
 //! | measured | rolling-circle envelope | sampled |
 
-pub mod envelope;
-pub mod flat;
-pub mod profile;
-pub mod rail_dip;
-pub mod table;
+mod envelope;
+mod flat;
+mod profile;
+mod rail_dip;
+mod table;
 
-pub use flat::{ChordFlat, NewFlatForm, ParabolicFlat};
-pub use profile::{MeasuredProfile, Surface};
+pub use envelope::{rolling_circle, rolling_circle_table, SampledProfile};
+pub use flat::{
+    new_flat_depth, new_flat_length, ChordFlat, NewFlatForm, ParabolicFlat,
+    NEW_FLAT_LENGTH_TOLERANCE,
+};
+pub use profile::{MeasuredProfile, Surface, MIN_PROFILE_POINTS};
 pub use rail_dip::RailDip;
+pub use table::TabulatedTrajectory;
 
 use crate::error::{Error, Result};
 use crate::units::MM;
 
 /// One defect on the wheel or the rail.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum Defect {
     /// A newly formed flat, eq. (2) (or eq. (4) with its measured length).
     NewFlat(ParabolicFlat),

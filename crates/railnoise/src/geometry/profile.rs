@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::geometry::envelope::{rolling_circle_table, SampledProfile};
-use crate::geometry::table::TabulatedTrajectory;
+use crate::geometry::TabulatedTrajectory;
+use crate::geometry::{rolling_circle_table, SampledProfile};
 use crate::units::{Unit, MM};
 
 /// Fewest samples a profile may have: with fewer there is no shape to speak of.
@@ -17,6 +17,7 @@ const ENVELOPE_SPACING: f64 = 0.05e-3;
 /// Which surface the profile was measured on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Surface {
     /// A wheel tread; positions are arc lengths around the tread.
     #[default]

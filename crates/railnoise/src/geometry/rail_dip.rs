@@ -1,7 +1,7 @@
 //! The railhead indentation of Newton and Clark, eq. (5), and its trajectory, eqs. (6).
 
 use crate::error::Result;
-use crate::geometry::table::TabulatedTrajectory;
+use crate::geometry::TabulatedTrajectory;
 use crate::units::{require_positive, Unit};
 
 /// Grid points for tabulating the trajectory of eqs. (6); with cubic Hermite interpolation
@@ -43,13 +43,13 @@ impl RailDip {
                 shape.trajectory_eq6(z0, radius)
             })
         } else {
-            let profile = crate::geometry::envelope::SampledProfile::from_function(
+            let profile = crate::geometry::SampledProfile::from_function(
                 0.0,
                 length,
                 TABLE_POINTS * 4,
                 |z| shape.profile(z),
             );
-            crate::geometry::envelope::rolling_circle_table(&profile, radius, TABLE_POINTS)
+            crate::geometry::rolling_circle_table(&profile, radius, TABLE_POINTS)
         };
         Ok(RailDip {
             depth,

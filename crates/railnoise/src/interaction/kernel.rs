@@ -6,8 +6,8 @@
 //! states are compile-time constants, so that the loops unroll; any other size runs through
 //! the same code with run-time bounds.
 
-use crate::interaction::system::{CoupledSystem, MAX_TRACK_ORDER};
-use crate::wheel::lumped::MAX_MASSES;
+use crate::interaction::{CoupledSystem, MAX_TRACK_ORDER};
+use crate::wheel::MAX_MASSES;
 
 /// Capacity of the state array of the run-time shape.
 pub(crate) const MAX_STATES: usize = 2 * MAX_MASSES + MAX_TRACK_ORDER;

@@ -17,7 +17,7 @@ use num_complex::Complex64;
 
 use crate::contact::{ContactLaw, HertzContact};
 use crate::error::Result;
-use crate::interaction::system::CoupledSystem;
+use crate::interaction::CoupledSystem;
 use crate::spectrum::LineSpectrum;
 use crate::track::TrackReceptance;
 use crate::units::{require_positive, Unit};

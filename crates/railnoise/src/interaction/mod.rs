@@ -12,17 +12,18 @@ mod hermite;
 mod kernel;
 mod monitor;
 
-pub mod history;
-pub mod linear;
-pub mod settle;
-pub mod simulate;
-pub mod summary;
-pub mod system;
-pub mod time_step;
+mod history;
+mod linear;
+mod settle;
+mod simulate;
+mod summary;
+mod system;
+mod time_step;
 
 pub use history::TimeHistory;
 pub use linear::{LinearInteraction, LinearResponse, Receptances};
+pub use settle::{LINEAR_TAIL_FRACTION, SETTLED_FORCE_FRACTION};
 pub use simulate::{simulate, ImpactResponse, Revolutions, SimulationOptions, Simulator};
 pub use summary::{ContactLoss, Impact, ImpactSummary};
-pub use system::CoupledSystem;
-pub use time_step::{automatic_time_step, stability_limit, StabilityLimit};
+pub use system::{CoupledSystem, MAX_TRACK_ORDER};
+pub use time_step::{automatic_time_step, stability_limit, StabilityLimit, STEP_PER_INVERSE_OMEGA};

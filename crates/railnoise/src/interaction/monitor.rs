@@ -1,7 +1,7 @@
 //! Builds the impact summary on the fly, one integration step at a time.
 
 use crate::interaction::hermite::{Cubic, Knot};
-use crate::interaction::summary::{ContactLoss, Impact, ImpactSummary};
+use crate::interaction::{ContactLoss, Impact, ImpactSummary};
 
 /// The contact at one instant, as the monitor needs it.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -14,7 +14,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use crate::interaction::kernel::MAX_STATES;
-use crate::interaction::system::CoupledSystem;
+use crate::interaction::CoupledSystem;
 
 /// A run may always stop once the force can no longer stray from W by this fraction of W.
 pub const SETTLED_FORCE_FRACTION: f64 = 1e-6;

@@ -11,15 +11,15 @@ use serde::{Deserialize, Serialize};
 use crate::contact::ContactLaw;
 use crate::error::{Error, Result};
 use crate::geometry::WheelTrajectory;
-use crate::interaction::history::TimeHistory;
 use crate::interaction::kernel::{
     ContactState, Dynamic, Fixed, HertzLaw, Kernel, Law, LinearLaw, Shape,
 };
 use crate::interaction::monitor::{ContactSample, ImpactMonitor};
 use crate::interaction::settle::SettleBound;
-use crate::interaction::summary::ImpactSummary;
-use crate::interaction::system::CoupledSystem;
-use crate::interaction::time_step::{automatic_time_step, stability_limit};
+use crate::interaction::CoupledSystem;
+use crate::interaction::ImpactSummary;
+use crate::interaction::TimeHistory;
+use crate::interaction::{automatic_time_step, stability_limit};
 use crate::units::{require_positive, Unit};
 
 /// Steps between two checks of whether the response has settled.
@@ -28,6 +28,7 @@ const SETTLE_CHECK_INTERVAL: usize = 64;
 /// How many revolutions to integrate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Revolutions {
     /// Exactly this many; the last is reported.
     Count(usize),

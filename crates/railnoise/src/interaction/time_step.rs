@@ -9,7 +9,7 @@
 use num_complex::Complex64;
 
 use crate::error::{Error, Result};
-use crate::interaction::system::CoupledSystem;
+use crate::interaction::CoupledSystem;
 
 /// The automatic step is this fraction of 1/ω_max, ω_max the largest |λ| of the system
 /// linearised at the static load.

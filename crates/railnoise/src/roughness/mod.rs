@@ -6,6 +6,6 @@
 //! revolution, the force, the defect input x₀ and the equivalent roughness R_eq as line spectra
 //! and gives their one-third-octave levels against frequency and wavelength λ = V/f.
 
-pub mod equivalent;
+mod equivalent;
 
 pub use equivalent::{equivalent_roughness, ImpactSpectra, OverallLevels, RoughnessBand};

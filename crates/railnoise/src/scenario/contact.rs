@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::contact::{ContactGeometry, HertzContact, HertzMethod};
 use crate::error::{Error, Result};
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::{keyed, Checker};
 use crate::units::{GN_PER_M1_5, GPA};
 
 /// The table name in messages and in the range table.

@@ -7,7 +7,7 @@ use crate::geometry::{
     ChordFlat, Defect, MeasuredProfile, NewFlatForm, ParabolicFlat, PlacedDefect, RailDip, Surface,
     WheelTrajectory,
 };
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::{keyed, Checker};
 use crate::units::MM;
 
 /// The table name in messages and in the range table.

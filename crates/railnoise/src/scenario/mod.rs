@@ -4,25 +4,34 @@
 //! A scenario lists one or more `[[defect]]` cases; each becomes a [`Case`] ready to run at
 //! any speed and load.
 
-pub mod contact;
-pub mod defect;
-pub mod modal_wheel;
-pub mod ranges;
-pub mod simulation;
-pub mod spectra;
-pub mod track;
-pub mod wheel;
-
-use serde::{Deserialize, Serialize};
+mod contact;
+mod defect;
+mod modal_wheel;
+mod ranges;
+mod simulation;
+mod spectra;
+mod track;
+mod wheel;
 
 pub use contact::ContactSpec;
-pub use defect::{DefectKind, DefectSpec, ReadFile};
-pub use modal_wheel::{FiniteElementWheel, ModalWheelSpec};
-pub use ranges::{Checker, KeyRange, RANGES};
-pub use simulation::{RevolutionsSpec, SimulationSpec, UntilPeriodic};
-pub use spectra::SpectraSpec;
-pub use track::{ContinuousTrack, PreparedTrack, Table1Track, TrackModelName, TrackSpec};
+pub use defect::{kebab, DefectKind, DefectSpec, ReadFile};
+pub use modal_wheel::{
+    FiniteElementWheel, HubName, ModalWheelSpec, SectionName, DEFAULT_AXLE_MASS_KG,
+    DEFAULT_ELEMENT_SIZE_MM,
+};
+pub use ranges::{keyed, range_of, Checker, Domain, KeyRange, RANGES};
+pub use simulation::{
+    RevolutionsSpec, SimulationSpec, UntilPeriodic, DEFAULT_MAX_REVOLUTIONS,
+    DEFAULT_PERIODIC_TOLERANCE,
+};
+pub use spectra::{SpectraSpec, DEFAULT_MAX_BAND_HZ};
+pub use track::{
+    ContinuousTrack, PreparedTrack, Table1Track, TrackModelName, TrackSpec, DEFAULT_FIT_BAND_HZ,
+    DEFAULT_FIT_ORDER, DEFAULT_FIT_TOLERANCE_DB,
+};
 pub use wheel::{WheelModelName, WheelSpec};
+
+use serde::{Deserialize, Serialize};
 
 use crate::contact::HertzContact;
 use crate::error::{Error, Result};

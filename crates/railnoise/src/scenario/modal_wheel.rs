@@ -4,8 +4,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::scenario::defect::ReadFile;
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::ReadFile;
+use crate::scenario::{keyed, Checker};
 use crate::units::{GPA, MM};
 
 /// The table name in messages and in the range table.
@@ -14,7 +14,7 @@ use crate::wheel::fe::{
     mesh, modal_analysis_with_progress, HubBoundary, Material, Mesh, ModalOptions, SectionPolygon,
     WheelSection,
 };
-use crate::wheel::modal::{DampingRule, ModalWheel};
+use crate::wheel::{DampingRule, ModalWheel};
 
 /// Default target element size [mm]: within 0.1 % of a 3.5 mm mesh for every mode below
 /// 6 kHz (docs/wheel-modes.md).

@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::interaction::{Revolutions, SimulationOptions};
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::{keyed, Checker};
 use crate::units::{count_error, US};
 
 /// The table name in messages and in the range table.
@@ -13,6 +13,7 @@ const TABLE: &str = "[simulation]";
 /// `revolutions`: a count, or until the response repeats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(untagged, expecting = "a positive integer or \"until-periodic\"")]
+#[non_exhaustive]
 pub enum RevolutionsSpec {
     /// This many wheel revolutions.
     Count(u64),

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::scenario::ranges::Checker;
+use crate::scenario::Checker;
 use crate::spectrum::{third_octave_bands, Band};
 
 /// Default highest band [Hz]: the 10 kHz band, the top of section 6.1's range.

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::{keyed, Checker};
 use crate::track::{
     fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, Foundation, RationalFit,
     RationalReceptance, TrackParameters, TrackStateSpace,

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::scenario::ranges::{keyed, Checker};
+use crate::scenario::{keyed, Checker};
 use crate::units::{GN_PER_M, KNS_PER_M};
 use crate::wheel::LumpedWheel;
 
@@ -13,6 +13,7 @@ const TABLE: &str = "[wheel]";
 /// The named wheel models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum WheelModelName {
     /// The two-mass wheel of Fig. 7.
     TwoMass,

@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::spectrum::levels::{level_db, Reference};
+use crate::spectrum::{level_db, Reference};
 
 /// The octave frequency ratio G = 10^{3/10} (IEC 61260-1, eq. 1).
 pub const OCTAVE_RATIO: f64 = 1.995_262_314_968_879_5;

@@ -10,8 +10,8 @@ use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::spectrum::bands::{Band, BandLevel};
-use crate::spectrum::levels::{level_db, Reference};
+use crate::spectrum::{level_db, Reference};
+use crate::spectrum::{Band, BandLevel};
 use crate::units::{require_positive, Unit};
 
 /// A period must hold a whole number of steps to this relative tolerance.

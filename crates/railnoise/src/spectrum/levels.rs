@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 /// The reference of a level in decibels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Reference {
     /// Force: 1 N.
     Force,

@@ -32,14 +32,14 @@
 //!
 //! **A-weighting.** IEC 61672-1:2013 Annex E ([`a_weighting_db`]).
 
-pub mod axis;
-pub mod bands;
-pub mod fourier;
-pub mod levels;
-pub mod weighting;
+mod axis;
+mod bands;
+mod fourier;
+mod levels;
+mod weighting;
 
 pub use axis::log_spaced;
-pub use bands::{bands_between, third_octave_bands, Band, BandLevel};
+pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
 pub use fourier::LineSpectrum;
 pub use levels::{level_db, Reference};
 pub use weighting::a_weighting_db;

@@ -111,14 +111,18 @@ pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
 /// The case with its automatic step capped so that its history resolves `bands`.
 ///
 /// # Errors
-/// [`Error::TimeStepTooCoarseForBands`] for a user step too coarse for them.
+/// [`Error::TimeStepTooCoarseForBands`] for a stable user step too coarse for them; a system
+/// whose eigenvalues cannot be computed.
 pub fn resolving(case: &Case, bands: &[Band]) -> Result<Case> {
     let Some(largest) = largest_step_for(bands) else {
         return Ok(case.clone());
     };
     if let Some(step) = case.options.time_step {
-        // The run divides a revolution into whole steps no longer than the one asked for.
-        if step > largest {
+        // The run divides a revolution into whole steps no longer than the one asked for. An
+        // unstable step is the run's to refuse, with the stability limit: that is the first
+        // thing to fix.
+        let stable = stability_limit(&case.system, case.system.static_load)?.limit;
+        if step > largest && step <= stable {
             let band = bands.iter().max_by(|a, b| a.upper.total_cmp(&b.upper));
             let band = band.expect("bands are not empty when a largest step exists");
             return Err(Error::TimeStepTooCoarseForBands {

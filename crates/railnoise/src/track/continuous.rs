@@ -32,6 +32,7 @@ use crate::units::{require_non_negative, require_positive, Unit};
 /// Which beam theory describes the rail.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum BeamTheory {
     /// Bending, shear deformation and rotary inertia: the model of section 3.1 (Fig. 5).
     #[default]
@@ -43,6 +44,7 @@ pub enum BeamTheory {
 /// How the rail is supported.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum Foundation {
     /// Pad, sleeper mass and ballast in series (the spring–mass–spring layers of Fig. 5).
     #[default]

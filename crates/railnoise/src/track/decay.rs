@@ -8,7 +8,7 @@ use std::f64::consts::E;
 
 use num_complex::Complex64;
 
-use crate::track::continuous::TrackParameters;
+use crate::track::TrackParameters;
 
 /// 20 lg(e): dB of amplitude per neper.
 const DB_PER_NEPER: f64 = 8.685_889_638_065_037;

@@ -24,11 +24,11 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::track::accuracy::mismatch;
-use crate::track::continuous::TrackParameters;
 use crate::track::log_fit::{self, Factored};
-use crate::track::rational::RationalReceptance;
+use crate::track::mismatch;
 use crate::track::vector_fitting::{self, Normalisation, Pole, Samples};
+use crate::track::RationalReceptance;
+use crate::track::TrackParameters;
 use crate::units::{require_positive, Unit};
 
 /// Vector-fitting iterations to locate the poles; it converges in a handful on smooth data.
@@ -44,6 +44,7 @@ const POLE_FLOOR: f64 = 0.1;
 /// What "best" means for a fit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
 pub enum FitCriterion {
     /// The fixed point of Sanathanan and Koerner's iteration (1963) with relative weights
     /// 1/|A_prev H|: the classic linearised fit. On the Table 1 track over 50–5000 Hz it

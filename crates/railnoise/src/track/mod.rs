@@ -7,22 +7,24 @@
 //! [`decay`] gives the decay rates along the rail; [`TrackReceptance`] is any of these receptances in
 //! the frequency domain.
 
-pub mod accuracy;
-pub mod continuous;
-pub mod decay;
-pub mod fit;
+mod accuracy;
+mod continuous;
+mod decay;
+mod fit;
 mod log_fit;
-pub mod modal_form;
-pub mod model;
-pub mod rational;
-pub mod state_space;
+mod modal_form;
+mod model;
+mod rational;
+mod state_space;
 mod vector_fitting;
 
 pub use accuracy::{mismatch, Mismatch};
-pub use continuous::{BeamTheory, Foundation, TrackParameters};
+pub use continuous::{BeamTheory, Foundation, RailWaves, TrackParameters};
+pub use decay::{decay_rate_from_responses, track_decay_rate, wave_decay_rate, EN_15461_POSITIONS};
 pub use fit::{
     fit_receptance, fit_track, FitBand, FitCriterion, FitOptions, FitReport, RationalFit,
 };
+pub use modal_form::modal_state_space;
 pub use model::TrackReceptance;
 pub use rational::RationalReceptance;
 pub use state_space::TrackStateSpace;

@@ -10,8 +10,8 @@
 
 use num_complex::Complex64;
 
-use crate::track::fit::RationalFit;
-use crate::track::state_space::TrackStateSpace;
+use crate::track::RationalFit;
+use crate::track::TrackStateSpace;
 
 /// The modal realisation of poles and residues (pairs adjacent, as in
 /// [`crate::track::FitReport`]).

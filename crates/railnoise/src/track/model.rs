@@ -3,15 +3,16 @@
 
 use num_complex::Complex64;
 
-use crate::track::continuous::TrackParameters;
-use crate::track::rational::RationalReceptance;
-use crate::track::state_space::TrackStateSpace;
+use crate::track::RationalReceptance;
+use crate::track::TrackParameters;
+use crate::track::TrackStateSpace;
 
 /// A track for the frequency domain.
 ///
 /// α^R is rail displacement per unit force, both positive downwards [m/N], e^{iωt}: the
 /// contact force f (positive in compression) moves the rail down by α^R f.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum TrackReceptance {
     /// The rational receptance of eq. (7): the Fig. 6 fit or any fit.
     Rational(RationalReceptance),

@@ -8,7 +8,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::track::state_space::TrackStateSpace;
+use crate::track::TrackStateSpace;
 use crate::units::Unit;
 
 /// A strictly proper rational point receptance of the track, eq. (7).

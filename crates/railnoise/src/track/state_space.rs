@@ -10,7 +10,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::track::rational::RationalReceptance;
+use crate::track::RationalReceptance;
 
 /// Track state space at the contact point (no direct term).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -7,9 +7,10 @@
 //! calculation of section 6.2. [`WheelModel`] is any of them in the frequency domain.
 
 pub mod fe;
-pub mod lumped;
-pub mod modal;
-pub mod model;
+mod lumped;
+mod modal;
+mod model;
 
-pub use lumped::LumpedWheel;
+pub use lumped::{LumpedWheel, MAX_MASSES};
+pub use modal::{ContactDirection, ContactShape, DampingRule, ModalWheel, ModeFamily, WheelMode};
 pub use model::WheelModel;

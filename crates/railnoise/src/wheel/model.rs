@@ -3,8 +3,8 @@
 
 use num_complex::Complex64;
 
-use crate::wheel::lumped::LumpedWheel;
-use crate::wheel::modal::{ContactDirection, ModalWheel};
+use crate::wheel::LumpedWheel;
+use crate::wheel::{ContactDirection, ModalWheel};
 
 /// A wheel for the frequency domain.
 ///
@@ -14,6 +14,7 @@ use crate::wheel::modal::{ContactDirection, ModalWheel};
 /// contact force f on the wheel, positive in compression (upwards), moves the wheel's contact
 /// point down by −α^W f.
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub enum WheelModel {
     /// A chain of masses, springs and dampers (Figs. 7 and 15, user chains).
     Lumped(LumpedWheel),

@@ -3,7 +3,7 @@
 use std::collections::HashMap;
 
 use railnoise::wheel::fe::{mesh, HubBoundary, Mesh, ModalOptions, WheelSection};
-use railnoise::wheel::modal::{ModalWheel, ModeFamily};
+use railnoise::wheel::{ModalWheel, ModeFamily};
 
 pub fn options(max_order: u32, frequency_limit: f64, hub: HubBoundary) -> ModalOptions {
     ModalOptions {

@@ -10,7 +10,7 @@ use crate::wheel::fe::eigen::{self, Eigenpair};
 use crate::wheel::fe::hub::{DofMap, HubBoundary};
 use crate::wheel::fe::material::Material;
 use crate::wheel::fe::mesh::Mesh;
-use crate::wheel::modal::{ContactShape, DampingRule, ModalWheel, WheelMode};
+use crate::wheel::{ContactShape, DampingRule, ModalWheel, WheelMode};
 
 /// What to compute.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -8,7 +8,7 @@
 use faer::sparse::SparseColMat;
 
 use crate::wheel::fe::mesh::Mesh;
-use crate::wheel::modal::ModeFamily;
+use crate::wheel::ModeFamily;
 
 /// Radial bins for the nodal-circle count.
 const BINS: usize = 48;

@@ -11,6 +11,7 @@ use crate::wheel::fe::mesh::Mesh;
 /// How the wheel is held at its bore.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum HubBoundary {
     /// Bore fixed: the wheel sits on a rigid, immovable axle.
     Fixed,

@@ -3,13 +3,13 @@
 //! The chain: a cross-section ([`WheelSection`] or any [`SectionPolygon`]) → [`mesh()`] of
 //! nine-node quadrilaterals → for each circumferential order n = 0 … N, assembled stiffness
 //! and consistent mass ([`assemble`]) with the hub condition ([`HubBoundary`]) → every mode
-//! below the frequency limit ([`modal_analysis`]) → a [`crate::wheel::modal::ModalWheel`].
+//! below the frequency limit ([`modal_analysis`]) → a [`crate::wheel::ModalWheel`].
 //! Orders decouple exactly for an axisymmetric wheel; the two orientations of each n ≥ 1
 //! mode share one eigenproblem and are stored once (conventions in [`crate::wheel::modal`]).
 //!
 //! ```
 //! use railnoise::wheel::fe::{mesh, modal_analysis, Material, ModalOptions, WheelSection};
-//! use railnoise::wheel::modal::ContactDirection;
+//! use railnoise::wheel::ContactDirection;
 //!
 //! let section = WheelSection::uic_920_freight().outline()?;
 //! let options = ModalOptions { max_order: 2, frequency_limit: 2000.0, ..ModalOptions::default() };
