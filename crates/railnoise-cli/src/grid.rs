@@ -25,15 +25,7 @@ pub fn parse_grid(text: &str, option: &str) -> Result<Vec<f64>> {
     let values = match parts.as_slice() {
         [start, stop, step] => {
             let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
-            if stop < start {
-                return Err(bad(format!("stop {stop} is below start {start}")).into());
-            }
-            // Inclusive of stop within rounding: 10:200:10 has 20 points.
-            let count = ((stop - start) / step + 1e-9).floor() as usize + 1;
-            if count > MAX_POINTS {
-                return Err(bad(format!("{count} points; at most {MAX_POINTS}")).into());
-            }
-            (0..count).map(|i| start + step * i as f64).collect()
+            range(start, stop, step).map_err(bad)?
         }
         [single] => single
             .split(',')
@@ -47,6 +39,32 @@ pub fn parse_grid(text: &str, option: &str) -> Result<Vec<f64>> {
     };
     if values.is_empty() {
         return Err(bad("no values".to_string()).into());
+    }
+    Ok(values)
+}
+
+/// The points `start, start + step, …` up to `stop` inclusive, or why there are none.
+fn range(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, String> {
+    if stop < start {
+        return Err(format!("stop {stop} is below start {start}"));
+    }
+    // Counted in f64 and checked before the cast: a tiny step gives a count far beyond usize
+    // (1:2:1e-300 is 1e300 points). Inclusive of stop within rounding: 10:200:10 has 20 points.
+    let count = ((stop - start) / step + 1e-9).floor() + 1.0;
+    if count > MAX_POINTS as f64 {
+        return Err(format!(
+            "too many points ({count:.4e}); at most {MAX_POINTS}"
+        ));
+    }
+    let values: Vec<f64> = (0..count as usize)
+        .map(|i| start + step * i as f64)
+        .collect();
+    // A step below the spacing of floats at start would repeat values instead of advancing.
+    if let Some(pair) = values.windows(2).find(|pair| pair[1] <= pair[0]) {
+        return Err(format!(
+            "step {step} is too small to advance from {}; use a larger step",
+            pair[0]
+        ));
     }
     Ok(values)
 }
@@ -77,5 +95,31 @@ mod tests {
         ] {
             assert!(parse_grid(bad, "--speeds-kmh").is_err(), "{bad}");
         }
+    }
+
+    fn message(text: &str) -> String {
+        format!("{:#}", parse_grid(text, "--speeds-kmh").unwrap_err())
+    }
+
+    #[test]
+    fn a_step_far_too_small_is_too_many_points() {
+        for text in ["1:2:1e-300", "1:2:5e-324", "1:1e300:1", "10:200:0.0001"] {
+            let message = message(text);
+            assert!(message.contains("too many points"), "{text}: {message}");
+            assert!(message.contains("at most 100000"), "{text}: {message}");
+        }
+    }
+
+    #[test]
+    fn the_largest_grid_allowed_is_accepted() {
+        assert_eq!(parse_grid("1:100000:1", "x").unwrap().len(), MAX_POINTS);
+        assert!(message("1:100001:1").contains("too many points"));
+    }
+
+    #[test]
+    fn a_step_that_does_not_advance_is_refused() {
+        // 1e16 + 1 rounds back to 1e16: the first two points would be equal.
+        let message = message("1e16:10000000000000002:1");
+        assert!(message.contains("too small to advance"), "{message}");
     }
 }
