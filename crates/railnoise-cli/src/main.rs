@@ -1,7 +1,20 @@
 //! `railnoise`: impact forces from railway wheel flats, from a scenario file.
 //!
 //! A thin layer over the `railnoise` library: it reads scenario files, runs the model, prints
-//! tables and writes CSV, JSON, SVG and PNG. Exit codes: 0 success, 1 bad input, 2 internal failure.
+//! tables and writes CSV, JSON, SVG and PNG.
+//!
+//! # Exit codes
+//!
+//! - **0**: success (also `--help` and `--version`).
+//! - **1**: something the user can fix. A bad command line or scenario, a value the library
+//!   refuses (every [`railnoise::Error`] except the internal ones below), and any problem with
+//!   the output directory `--out`: not a directory, under a regular file, not writable, a
+//!   directory squatting on the name of an output file, or a write that fails part-way (a full
+//!   disk or a quota is the user's environment to fix; the message names the path, and no output
+//!   of the command is left behind).
+//! - **2**: a failure the user cannot fix: [`railnoise::Error::Numerical`] (a solver that did
+//!   not converge), [`railnoise::Error::Diverged`] (the integration produced a non-finite value
+//!   after validation accepted the model), and any error not known to be the user's.
 
 mod grid;
 mod hybrid_check;
@@ -144,7 +157,8 @@ impl History {
     }
 }
 
-/// An error in what the user gave us (exit code 1), as opposed to a failure of ours (2).
+/// An error in what the user gave us or in their environment (exit code 1), as opposed to a
+/// failure of ours (2): see the exit codes in the crate documentation.
 #[derive(Debug)]
 pub struct InputError(pub String);
 
@@ -162,14 +176,51 @@ pub fn say(text: impl std::fmt::Display) {
     let _ = writeln!(std::io::stdout().lock(), "{text}");
 }
 
+/// The exit code of a failed command: the first typed error along the chain, outermost first,
+/// decides; an error of no known kind is ours (2).
 fn exit_code(error: &anyhow::Error) -> u8 {
-    let bad_input = error
-        .chain()
-        .any(|cause| cause.is::<railnoise::Error>() || cause.is::<InputError>());
-    if bad_input {
-        1
-    } else {
-        2
+    for cause in error.chain() {
+        if cause.is::<InputError>() {
+            return 1;
+        }
+        if let Some(error) = cause.downcast_ref::<railnoise::Error>() {
+            return if is_internal(error) { 2 } else { 1 };
+        }
+    }
+    2
+}
+
+/// Whether a library error is a failure of ours rather than something the user can change.
+fn is_internal(error: &railnoise::Error) -> bool {
+    use railnoise::Error as E;
+    match error.root() {
+        E::Numerical(_) | E::Diverged { .. } => true,
+        E::OutOfRange { .. }
+        | E::Implausible { .. }
+        | E::MissingKey { .. }
+        | E::MissingTable { .. }
+        | E::KeyNotForKind { .. }
+        | E::Overlap { .. }
+        | E::Inconsistent { .. }
+        | E::Profile { .. }
+        | E::TimeStepTooLarge { .. }
+        // Settings of the scenario: more revolutions, a looser tolerance, a longer record, a
+        // different fit order or band, a finer step.
+        | E::NotPeriodic { .. }
+        | E::Scenario(_)
+        | E::FitOrderUnsupported { .. }
+        | E::FitInaccurate { .. }
+        | E::DegenerateSection { .. }
+        | E::SelfIntersectingSection { .. }
+        | E::NonPositiveJacobian { .. }
+        | E::FrequencyLimitBelowFirstMode { .. }
+        | E::ModalData { .. }
+        | E::RecordTooShort { .. }
+        | E::BandNotResolved { .. }
+        | E::TimeStepTooCoarseForBands { .. } => false,
+        // `root()` never returns `In`; a variant added to the library later is not known to be
+        // the user's until it is listed here.
+        _ => true,
     }
 }
 
@@ -215,5 +266,62 @@ fn main() -> ExitCode {
             eprintln!("error: {error:#}");
             ExitCode::from(exit_code(&error))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use railnoise::Error;
+
+    fn code(error: impl Into<anyhow::Error>) -> u8 {
+        exit_code(&error.into())
+    }
+
+    #[test]
+    fn internal_library_failures_exit_with_2() {
+        let numerical = Error::Numerical("the eigensolver did not converge".into());
+        let diverged = Error::Diverged {
+            time_ms: 1.0,
+            what: "the contact force".into(),
+        };
+        for error in [numerical, diverged] {
+            assert_eq!(code(error.clone()), 2, "{error}");
+            assert_eq!(code(error.clone().within("[[defect]] 2")), 2, "{error}");
+            let located = anyhow::Error::new(error.clone()).context("in bad.toml");
+            assert_eq!(exit_code(&located), 2, "{error}");
+        }
+    }
+
+    #[test]
+    fn library_errors_in_the_input_exit_with_1() {
+        let errors = [
+            Error::MissingKey {
+                key: "radius_m".into(),
+                table: "[wheel]".into(),
+            },
+            Error::Scenario("unknown key".into()),
+            Error::NotPeriodic {
+                revolutions: 3,
+                change: 0.1,
+                tolerance: 1e-6,
+            },
+            Error::Inconsistent {
+                message: "no".into(),
+            }
+            .within("[track]"),
+        ];
+        for error in errors {
+            let located = anyhow::Error::new(error.clone()).context("in bad.toml");
+            assert_eq!(exit_code(&located), 1, "{error}");
+        }
+    }
+
+    #[test]
+    fn input_errors_exit_with_1_and_untyped_errors_with_2() {
+        assert_eq!(code(InputError("--out is a file".into())), 1);
+        let wrapped = anyhow::Error::new(InputError("x".into())).context("writing out");
+        assert_eq!(exit_code(&wrapped), 1);
+        assert_eq!(code(std::io::Error::other("a bug of ours")), 2);
     }
 }
