@@ -1,14 +1,38 @@
-//! Output files, written whole or not at all.
+//! Output files: all of a command's outputs appear together, or none do.
 //!
-//! Everything a command writes is first built in memory. Each file is then written to a
-//! temporary name in the output directory and renamed into place, so that a reader never sees
-//! a half-written file and a failed command leaves the previous outputs as they were.
+//! Everything a command writes is first built in memory, then [`Outputs::write`] makes it
+//! appear in `--out` in one of two ways, both of which leave the previous outputs exactly as
+//! they were when the command fails:
+//!
+//! - **`--out` does not exist yet**: the files are written into a fresh staging directory
+//!   beside it (same parent, so the same file system), fsynced, and the staging directory is
+//!   renamed to `--out` in one step. Missing parents of `--out` are created first and are left
+//!   in place if the command then fails.
+//! - **`--out` exists**: users point it at folders holding other things, so it is never swapped
+//!   as a whole, and files this command does not write are kept, untouched (including, say, a
+//!   `time_history.csv` of an earlier `run` that this one, with `--history none`, does not
+//!   write). The staging directory is made *inside* `--out` (a hidden `.railnoise-staging-*`),
+//!   so every rename stays on one file system even when `--out` is a mount point. Then:
+//!   1. every target is checked first: one that is a directory is refused as an input error
+//!      naming it, before anything is written;
+//!   2. all new files are written into staging and fsynced — a full disk fails here, with
+//!      `--out` unchanged;
+//!   3. every file about to be replaced is kept in staging (a hard link, or a copy where the
+//!      file system has none) — still with `--out` unchanged;
+//!   4. each new file is renamed over its target, which replaces it atomically, so a reader
+//!      never sees a partial file. Should a rename fail part-way, the files already replaced
+//!      are restored from what step 3 kept and the new ones removed.
+//!
+//! The staging directory is removed on success and on failure. Every failure here is the
+//! user's to fix (exit code 1: a path under a file, no permission, a full disk), so it is an
+//! [`InputError`] naming the path.
 
 use std::fs;
-use std::io::Write;
+use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use crate::InputError;
 use railnoise_plot::Figure;
@@ -19,9 +43,28 @@ pub struct Outputs {
     files: Vec<(String, Vec<u8>)>,
 }
 
+/// Where the bytes of one output file go: the disk, or in tests a disk that fills up.
+pub trait Sink {
+    /// Creates the new file `path` holding `contents`, on stable storage when it returns.
+    fn write_file(&mut self, path: &Path, contents: &[u8]) -> io::Result<()>;
+}
+
+/// The real file system.
+#[derive(Debug)]
+pub struct Disk;
+
+impl Sink for Disk {
+    fn write_file(&mut self, path: &Path, contents: &[u8]) -> io::Result<()> {
+        let mut file = fs::File::create_new(path)?;
+        file.write_all(contents)?;
+        file.sync_all()
+    }
+}
+
 impl Outputs {
-    /// Adds a file.
+    /// Adds a file; `name` is a plain file name, without a directory.
     pub fn add(&mut self, name: &str, contents: impl Into<Vec<u8>>) {
+        debug_assert!(!name.contains(std::path::is_separator) && !name.starts_with('.'));
         self.files.push((name.to_string(), contents.into()));
     }
 
@@ -31,52 +74,205 @@ impl Outputs {
         self.add(&format!("{stem}.png"), figure.png);
     }
 
-    /// Writes every file into `directory` (created if needed) and returns their paths.
-    ///
-    /// A `directory` that exists but is not a directory is the user's mistake, an
-    /// [`InputError`].
+    /// Writes every file into `directory` (created if needed), all or none (see the module
+    /// documentation), and returns their paths. Every failure is an [`InputError`].
     pub fn write(self, directory: &Path) -> Result<Vec<PathBuf>> {
-        if directory.exists() && !directory.is_dir() {
-            return Err(InputError(format!(
-                "the output directory {} is not a directory",
-                directory.display()
-            ))
-            .into());
+        self.write_with(directory, &mut Disk)
+    }
+
+    /// [`Outputs::write`], with the bytes of each file going through `sink`.
+    pub fn write_with(self, directory: &Path, sink: &mut impl Sink) -> Result<Vec<PathBuf>> {
+        let exists = check_directory(directory)?;
+        for (name, _) in &self.files {
+            check_target(&directory.join(name))?;
         }
-        fs::create_dir_all(directory)
-            .with_context(|| format!("creating the output directory {}", directory.display()))?;
-        let mut written = Vec::new();
-        for (name, contents) in self.files {
-            let path = directory.join(&name);
-            write_atomically(&path, &contents)?;
-            written.push(path);
+        let staging = Staging::create(directory, exists)?;
+        for (name, contents) in &self.files {
+            sink.write_file(&staging.path.join(name), contents)
+                .map_err(|e| failed("writing", &directory.join(name), e))?;
         }
-        Ok(written)
+        sync_directory(&staging.path).map_err(|e| failed("writing", directory, e))?;
+        let names: Vec<&str> = self.files.iter().map(|(name, _)| name.as_str()).collect();
+        if exists {
+            move_in(&staging.path, directory, &names)?;
+        } else {
+            fs::rename(&staging.path, directory).map_err(|e| failed("creating", directory, e))?;
+        }
+        // The files are whole and in place; a failure to flush the directory entries cannot
+        // be undone by removing them, so it is not reported.
+        let _ = sync_directory(directory);
+        Ok(names.iter().map(|name| directory.join(name)).collect())
     }
 }
 
-fn write_atomically(path: &Path, contents: &[u8]) -> Result<()> {
-    let file_name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let temporary = path.with_file_name(format!(".{file_name}.{}.tmp", std::process::id()));
-    let result = (|| -> Result<()> {
-        let mut file = fs::File::create(&temporary)?;
-        file.write_all(contents)?;
-        file.sync_all()?;
-        fs::rename(&temporary, path)?;
-        Ok(())
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&temporary);
+/// An I/O failure on an output path: the user's environment, so an [`InputError`].
+fn failed(doing: &str, path: &Path, error: io::Error) -> anyhow::Error {
+    InputError(format!("{doing} {}: {error}", path.display())).into()
+}
+
+/// Whether `directory` exists; an error if it is something other than a directory.
+fn check_directory(directory: &Path) -> Result<bool> {
+    match fs::metadata(directory) {
+        Ok(metadata) if metadata.is_dir() => Ok(true),
+        Ok(_) => Err(InputError(format!(
+            "the output directory {} is not a directory",
+            directory.display()
+        ))
+        .into()),
+        Err(error) if error.kind() == io::ErrorKind::NotFound => Ok(false),
+        Err(error) => Err(failed("using the output directory", directory, error)),
     }
-    result.with_context(|| format!("writing {}", path.display()))
+}
+
+/// Refuses a target that a rename cannot replace: a directory (a symbolic link is replaced
+/// itself, not what it points to).
+fn check_target(target: &Path) -> Result<()> {
+    match fs::symlink_metadata(target) {
+        Ok(metadata) if metadata.is_dir() => Err(InputError(format!(
+            "{} is a directory, where an output file is to be written; move or remove it",
+            target.display()
+        ))
+        .into()),
+        _ => Ok(()),
+    }
+}
+
+/// Flushes a directory's entries (new names, renames) to stable storage.
+fn sync_directory(directory: &Path) -> io::Result<()> {
+    fs::File::open(directory)?.sync_all()
+}
+
+/// A fresh directory for a command's outputs, removed with everything in it when dropped
+/// (after a whole-directory rename it no longer exists, and there is nothing to remove).
+struct Staging {
+    path: PathBuf,
+}
+
+impl Staging {
+    /// Inside `directory` if it exists, otherwise beside it (its parents created).
+    fn create(directory: &Path, exists: bool) -> Result<Staging> {
+        let (parent, prefix) = if exists {
+            (directory.to_path_buf(), ".railnoise-staging".to_string())
+        } else {
+            let parent = match directory.parent() {
+                Some(parent) if !parent.as_os_str().is_empty() => parent.to_path_buf(),
+                _ => PathBuf::from("."),
+            };
+            fs::create_dir_all(&parent)
+                .map_err(|e| failed("creating the output directory", directory, e))?;
+            let name = directory.file_name().unwrap_or_default().to_string_lossy();
+            (parent, format!(".{name}.railnoise-staging"))
+        };
+        static COUNTER: AtomicU32 = AtomicU32::new(0);
+        loop {
+            let count = COUNTER.fetch_add(1, Ordering::Relaxed);
+            let path = parent.join(format!("{prefix}-{}-{count}", std::process::id()));
+            match fs::create_dir(&path) {
+                Ok(()) => return Ok(Staging { path }),
+                Err(error) if error.kind() == io::ErrorKind::AlreadyExists => continue,
+                Err(error) => return Err(failed("writing into", directory, error)),
+            }
+        }
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.path);
+    }
+}
+
+/// Renames the staged files `names` over their targets in `directory`, restoring the
+/// replaced ones if a rename fails part-way.
+fn move_in(staging: &Path, directory: &Path, names: &[&str]) -> Result<()> {
+    let previous = staging.join(".previous");
+    fs::create_dir(&previous).map_err(|e| failed("writing into", directory, e))?;
+    for name in names {
+        let target = directory.join(name);
+        if fs::symlink_metadata(&target).is_ok() {
+            keep(&target, &previous.join(name)).map_err(|e| failed("replacing", &target, e))?;
+        }
+    }
+    for (done, name) in names.iter().enumerate() {
+        let target = directory.join(name);
+        if let Err(error) = fs::rename(staging.join(name), &target) {
+            roll_back(&names[..done], &previous, directory);
+            return Err(failed("replacing", &target, error));
+        }
+    }
+    Ok(())
+}
+
+/// Keeps `target` as `kept`, leaving `target` itself as it is.
+fn keep(target: &Path, kept: &Path) -> io::Result<()> {
+    fs::hard_link(target, kept).or_else(|_| fs::copy(target, kept).map(|_| ()))
+}
+
+/// Undoes the renames of `installed`: each file that replaced one is swapped back for what
+/// `previous` kept of it, and each that was new is removed.
+fn roll_back(installed: &[&str], previous: &Path, directory: &Path) {
+    for name in installed.iter().rev() {
+        let target = directory.join(name);
+        let kept = previous.join(name);
+        let _ = if fs::symlink_metadata(&kept).is_ok() {
+            fs::rename(&kept, &target)
+        } else {
+            fs::remove_file(&target)
+        };
+    }
 }
 
 #[cfg(test)]
 mod tests {
+    use std::collections::BTreeMap;
+
     use super::*;
+
+    /// Every path under `root` with its contents (`None` for a directory).
+    fn listing(root: &Path) -> BTreeMap<PathBuf, Option<Vec<u8>>> {
+        let mut found = BTreeMap::new();
+        let mut pending = vec![root.to_path_buf()];
+        while let Some(dir) = pending.pop() {
+            for entry in fs::read_dir(&dir).unwrap() {
+                let path = entry.unwrap().path();
+                let relative = path.strip_prefix(root).unwrap().to_path_buf();
+                if path.is_dir() {
+                    found.insert(relative, None);
+                    pending.push(path);
+                } else {
+                    found.insert(relative, Some(fs::read(&path).unwrap()));
+                }
+            }
+        }
+        found
+    }
+
+    /// A disk that fills up after `left` bytes: the file that crosses the limit is left
+    /// partly written, as on a real full disk.
+    struct Budget {
+        left: usize,
+    }
+
+    impl Sink for Budget {
+        fn write_file(&mut self, path: &Path, contents: &[u8]) -> io::Result<()> {
+            let fits = contents.len().min(self.left);
+            fs::write(path, &contents[..fits])?;
+            self.left -= fits;
+            if fits < contents.len() {
+                return Err(io::Error::other("no space left on device"));
+            }
+            Ok(())
+        }
+    }
+
+    /// Three outputs of 10 bytes each.
+    fn three_files() -> Outputs {
+        let mut outputs = Outputs::default();
+        for name in ["a.csv", "b.svg", "c.png"] {
+            outputs.add(name, name.repeat(2).into_bytes()[..10].to_vec());
+        }
+        outputs
+    }
 
     #[test]
     fn a_figure_is_written_as_svg_and_png() {
@@ -107,5 +303,103 @@ mod tests {
         let error = outputs.write(&file).unwrap_err();
         assert!(error.is::<InputError>(), "{error:#}");
         assert!(error.to_string().contains(&file.display().to_string()));
+    }
+
+    #[test]
+    fn a_full_disk_anywhere_leaves_the_previous_outputs_as_they_were() {
+        // Inside the first file, between files, inside the last, one byte short.
+        for budget in [0, 4, 10, 15, 20, 25, 29] {
+            let parent = tempfile::tempdir().unwrap();
+            let out = parent.path().join("out");
+            fs::create_dir(&out).unwrap();
+            fs::write(out.join("a.csv"), "old a").unwrap();
+            fs::write(out.join("c.png"), "old c").unwrap();
+            fs::write(out.join("notes.txt"), "the user's").unwrap();
+            let before = listing(parent.path());
+            let error = three_files()
+                .write_with(&out, &mut Budget { left: budget })
+                .unwrap_err();
+            assert!(error.is::<InputError>(), "{budget}: {error:#}");
+            assert!(error.to_string().contains("no space"), "{error:#}");
+            assert_eq!(listing(parent.path()), before, "after {budget} bytes");
+        }
+    }
+
+    #[test]
+    fn a_full_disk_with_no_previous_outputs_leaves_no_directory() {
+        for budget in [0, 10, 25] {
+            let parent = tempfile::tempdir().unwrap();
+            let out = parent.path().join("new/out");
+            let error = three_files()
+                .write_with(&out, &mut Budget { left: budget })
+                .unwrap_err();
+            assert!(error.is::<InputError>(), "{error:#}");
+            // The missing parent is created (and kept); nothing is inside it.
+            assert_eq!(listing(&parent.path().join("new")), BTreeMap::new());
+        }
+    }
+
+    #[test]
+    fn enough_space_replaces_the_outputs_and_keeps_other_files() {
+        let parent = tempfile::tempdir().unwrap();
+        let out = parent.path().join("out");
+        fs::create_dir(&out).unwrap();
+        fs::write(out.join("a.csv"), "old a").unwrap();
+        fs::write(out.join("notes.txt"), "the user's").unwrap();
+        three_files()
+            .write_with(&out, &mut Budget { left: 30 })
+            .unwrap();
+        let after = listing(parent.path());
+        let names: Vec<_> = after.keys().map(|p| p.display().to_string()).collect();
+        assert_eq!(
+            names,
+            [
+                "out",
+                "out/a.csv",
+                "out/b.svg",
+                "out/c.png",
+                "out/notes.txt"
+            ]
+        );
+        assert_eq!(fs::read(out.join("a.csv")).unwrap(), b"a.csva.csv");
+        assert_eq!(fs::read(out.join("notes.txt")).unwrap(), b"the user's");
+    }
+
+    #[test]
+    fn a_directory_named_like_an_output_is_refused_before_anything_is_written() {
+        let parent = tempfile::tempdir().unwrap();
+        let out = parent.path().join("out");
+        fs::create_dir_all(out.join("b.svg")).unwrap();
+        fs::write(out.join("b.svg/inside"), "x").unwrap();
+        fs::write(out.join("a.csv"), "old a").unwrap();
+        let before = listing(parent.path());
+        let error = three_files().write(&out).unwrap_err();
+        assert!(error.is::<InputError>(), "{error:#}");
+        let message = error.to_string();
+        assert!(message.contains(&out.join("b.svg").display().to_string()));
+        assert!(message.contains("is a directory"), "{message}");
+        assert_eq!(listing(parent.path()), before);
+    }
+
+    #[test]
+    fn a_rollback_restores_the_replaced_files_and_removes_the_new_ones() {
+        let dir = tempfile::tempdir().unwrap();
+        let (out, previous) = (dir.path().join("out"), dir.path().join("previous"));
+        fs::create_dir(&out).unwrap();
+        fs::create_dir(&previous).unwrap();
+        // As after `move_in` replaced a.csv and added b.svg, then failed on c.png.
+        fs::write(out.join("a.csv"), "new a").unwrap();
+        fs::write(previous.join("a.csv"), "old a").unwrap();
+        fs::write(out.join("b.svg"), "new b").unwrap();
+        fs::write(out.join("c.png"), "old c").unwrap();
+        roll_back(&["a.csv", "b.svg"], &previous, &out);
+        let names: Vec<_> = listing(&out).into_iter().collect();
+        assert_eq!(
+            names,
+            [
+                (PathBuf::from("a.csv"), Some(b"old a".to_vec())),
+                (PathBuf::from("c.png"), Some(b"old c".to_vec())),
+            ]
+        );
     }
 }
