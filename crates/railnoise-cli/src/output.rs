@@ -93,14 +93,20 @@ impl Outputs {
         }
         sync_directory(&staging.path).map_err(|e| failed("writing", directory, e))?;
         let names: Vec<&str> = self.files.iter().map(|(name, _)| name.as_str()).collect();
-        if exists {
+        // The directory whose entries changed: `--out`, or for a new `--out` its parent.
+        let changed = if exists {
             move_in(&staging.path, directory, &names)?;
+            directory.to_path_buf()
         } else {
             fs::rename(&staging.path, directory).map_err(|e| failed("creating", directory, e))?;
-        }
+            staging
+                .path
+                .parent()
+                .map_or_else(|| directory.into(), Path::to_path_buf)
+        };
         // The files are whole and in place; a failure to flush the directory entries cannot
         // be undone by removing them, so it is not reported.
-        let _ = sync_directory(directory);
+        let _ = sync_directory(&changed);
         Ok(names.iter().map(|name| directory.join(name)).collect())
     }
 }
