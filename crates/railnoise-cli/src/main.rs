@@ -52,9 +52,9 @@ enum Command {
     Run {
         /// Scenario file (TOML); omit it for the built-in reference case.
         scenario: Option<PathBuf>,
-        /// Directory for summary.json, time_history.csv, time_history.svg,
-        /// force_spectrum.csv, force_spectrum.svg, equivalent_roughness.csv and
-        /// equivalent_roughness.svg.
+        /// Directory for summary.json, time_history.csv, time_history.svg, time_history.png,
+        /// force_spectrum.csv, force_spectrum.svg, force_spectrum.png,
+        /// equivalent_roughness.csv, equivalent_roughness.svg and equivalent_roughness.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
         /// Steps of time_history.csv: every step, at most 50 000 rows per case (every k-th
@@ -72,7 +72,7 @@ enum Command {
         /// Static wheel loads [kN], as for the speeds; default: the scenario's load.
         #[arg(long, allow_hyphen_values = true)]
         loads_kn: Option<String>,
-        /// Directory for sweep.csv, sweep_bands.csv and sweep.svg.
+        /// Directory for sweep.csv, sweep_bands.csv, sweep.svg and sweep.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -85,7 +85,8 @@ enum Command {
         /// Run the Fig. 17 grid instead: new flats of 1 and 2 mm × 25/50/100 kN × 40/80/160 km/h.
         #[arg(long)]
         grid: bool,
-        /// Directory for hybrid.csv and hybrid.svg (hybrid_grid.csv, hybrid_grid.svg with --grid).
+        /// Directory for hybrid.csv, hybrid.svg and hybrid.png (hybrid_grid.csv, hybrid_grid.svg
+        /// and hybrid_grid.png with --grid).
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -95,7 +96,8 @@ enum Command {
     Track {
         /// Scenario file (TOML) whose [track] to show; omit it for the Table 1 track.
         scenario: Option<PathBuf>,
-        /// Directory for track_receptance.csv, track_fit.json and track_receptance.svg/.png.
+        /// Directory for track_receptance.csv, track_fit.json, track_receptance.svg and
+        /// track_receptance.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },

@@ -11,7 +11,7 @@ use crate::grid::parse_grid;
 use crate::load::{load, located};
 use crate::output::Outputs;
 use crate::say;
-use crate::spectra::{band_cells, optional};
+use crate::spectra::band_cells;
 
 /// Runs the sweep and writes sweep.csv, sweep_bands.csv and sweep.svg to `out`.
 pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Path) -> Result<()> {
@@ -70,24 +70,7 @@ fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(SweepRow::COLUMNS)?;
     for point in points {
-        let r = SweepRow::of(point);
-        writer.write_record([
-            r.defect,
-            r.speed_kmh.to_string(),
-            r.load_kn.to_string(),
-            r.peak_force_kn.to_string(),
-            r.peak_ratio.to_string(),
-            r.min_force_kn.to_string(),
-            r.loss_of_contact_count.to_string(),
-            r.time_out_of_contact_ms.to_string(),
-            r.peak_time_ms.to_string(),
-            r.impact_count.to_string(),
-            optional(r.first_loss_of_contact_ms),
-            r.time_step_us.to_string(),
-            optional(r.force_db_20_5000_hz),
-            optional(r.req_db_20_5000_hz),
-            optional(r.x0_db_20_5000_hz),
-        ])?;
+        writer.write_record(SweepRow::of(point).cells())?;
     }
     Ok(writer.into_inner()?)
 }

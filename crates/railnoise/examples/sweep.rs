@@ -9,11 +9,6 @@ use railnoise::scenario::Case;
 use railnoise::spectrum::third_octave_bands;
 use railnoise::study::{sweep, SweepRow};
 
-/// A number for the table; empty when it does not exist (a band without a harmonic).
-fn cell(value: Option<f64>) -> String {
-    value.map_or(String::new(), |v| v.to_string())
-}
-
 fn main() -> railnoise::Result<()> {
     let reference = Case::reference();
     let cases = paper::fig13_flats()
@@ -25,25 +20,7 @@ fn main() -> railnoise::Result<()> {
     let points = sweep(&cases, &speeds, &[100.0], &third_octave_bands(), &|| {})?;
     println!("{}", SweepRow::COLUMNS.join(","));
     for point in &points {
-        let r = SweepRow::of(point);
-        let cells = [
-            r.defect,
-            r.speed_kmh.to_string(),
-            r.load_kn.to_string(),
-            r.peak_force_kn.to_string(),
-            r.peak_ratio.to_string(),
-            r.min_force_kn.to_string(),
-            r.loss_of_contact_count.to_string(),
-            r.time_out_of_contact_ms.to_string(),
-            r.peak_time_ms.to_string(),
-            r.impact_count.to_string(),
-            cell(r.first_loss_of_contact_ms),
-            r.time_step_us.to_string(),
-            cell(r.force_db_20_5000_hz),
-            cell(r.req_db_20_5000_hz),
-            cell(r.x0_db_20_5000_hz),
-        ];
-        println!("{}", cells.join(","));
+        println!("{}", SweepRow::of(point).cells().join(","));
     }
     Ok(())
 }

@@ -1,6 +1,8 @@
 //! Helpers of the command-line tests.
 #![allow(dead_code)]
 
+use std::collections::BTreeMap;
+use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -46,4 +48,23 @@ pub fn refused(scenario: &str, extra_files: &[(&str, &str)], expected: &[&str]) 
 pub fn replaced(from: &str, to: &str) -> String {
     assert!(REFERENCE.contains(from), "{from}");
     REFERENCE.replace(from, to)
+}
+
+/// Every path under `root` with its contents (`None` for a directory).
+pub fn listing(root: &Path) -> BTreeMap<PathBuf, Option<Vec<u8>>> {
+    let mut found = BTreeMap::new();
+    let mut pending = vec![root.to_path_buf()];
+    while let Some(dir) = pending.pop() {
+        for entry in fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            let relative = path.strip_prefix(root).unwrap().to_path_buf();
+            if path.is_dir() {
+                found.insert(relative, None);
+                pending.push(path);
+            } else {
+                found.insert(relative, Some(fs::read(&path).unwrap()));
+            }
+        }
+    }
+    found
 }

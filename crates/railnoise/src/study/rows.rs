@@ -98,6 +98,29 @@ impl SweepRow {
         "x0_db_20_5000_hz",
     ];
 
+    /// The row as `sweep.csv` writes it: numbers in Rust's shortest round-trip form, an empty
+    /// cell where a value does not exist.
+    pub fn cells(&self) -> [String; 15] {
+        let optional = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        [
+            self.defect.clone(),
+            self.speed_kmh.to_string(),
+            self.load_kn.to_string(),
+            self.peak_force_kn.to_string(),
+            self.peak_ratio.to_string(),
+            self.min_force_kn.to_string(),
+            self.loss_of_contact_count.to_string(),
+            self.time_out_of_contact_ms.to_string(),
+            self.peak_time_ms.to_string(),
+            self.impact_count.to_string(),
+            optional(self.first_loss_of_contact_ms),
+            self.time_step_us.to_string(),
+            optional(self.force_db_20_5000_hz),
+            optional(self.req_db_20_5000_hz),
+            optional(self.x0_db_20_5000_hz),
+        ]
+    }
+
     /// The row of a sweep point.
     pub fn of(point: &SweepPoint) -> Self {
         let s = &point.summary;
