@@ -30,7 +30,9 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
                 .first()
                 .ok_or_else(|| InputError("the scenario has no [[defect]]".to_string()))?;
             let models = hybrid_models_of(first)?;
-            let cases = if grid {
+            // The scenario's [simulation] revolutions, when it sets them, run every case.
+            let explicit = loaded.scenario.simulation.revolutions.is_some();
+            let mut cases = if grid {
                 say(format!(
                     "--grid: the 18 cases of Fig. 17 with the wheel, contact and track of {}; \
                      its own [[defect]] cases are not run",
@@ -41,9 +43,14 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
                 loaded
                     .cases
                     .iter()
-                    .map(hybrid_case_of)
+                    .map(|case| hybrid_case_of(case, explicit))
                     .collect::<Result<Vec<HybridCase>, _>>()?
             };
+            if explicit {
+                for case in &mut cases {
+                    case.revolutions = first.options.revolutions;
+                }
+            }
             (models, cases)
         }
         None if grid => (paper::hybrid_models(), paper::fig17_grid()),

@@ -306,3 +306,26 @@ fn a_one_mass_wheel_gets_a_step_that_resolves_the_bands() {
     );
     assert!(text.contains("3 cases"), "{text}");
 }
+
+#[test]
+fn the_hybrid_check_honours_the_revolutions_of_the_scenario() {
+    // By default each run repeats revolutions until periodic to 1e-4 (two at 80 km/h); a
+    // scenario's own [simulation] revolutions replace that, for its cases and for --grid.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("default.toml"), common::REFERENCE).unwrap();
+    let default = stdout_of(&["hybrid-check", "default.toml"], dir.path());
+    assert!(default.contains("; 2 revolutions"), "{default}");
+    let three = format!("{}\n[simulation]\nrevolutions = 3\n", common::REFERENCE);
+    std::fs::write(dir.path().join("three.toml"), three).unwrap();
+    let text = stdout_of(&["hybrid-check", "three.toml", "--out", "t"], dir.path());
+    assert!(text.contains("; 3 revolutions"), "{text}");
+    let strict = format!(
+        "{}\n[simulation]\nrevolutions = \"until-periodic\"\nperiodic_tolerance = 1e-12\nmax_revolutions = 2\n",
+        common::REFERENCE
+    );
+    std::fs::write(dir.path().join("strict.toml"), strict).unwrap();
+    let output = railnoise(&["hybrid-check", "strict.toml", "--out", "s"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("not periodic after 2"), "{stderr}");
+}

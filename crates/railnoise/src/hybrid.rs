@@ -62,6 +62,17 @@ pub struct HybridCase {
     pub static_load: f64,
     /// Train speed V [m/s].
     pub speed: f64,
+    /// Revolutions of each run; [`HybridCase::PERIODIC`] unless a scenario says otherwise.
+    pub revolutions: Revolutions,
+}
+
+impl HybridCase {
+    /// Until the state repeats to [`PERIODIC_TOLERANCE`], at most [`MAX_REVOLUTIONS`]: the
+    /// settling the comparison needs (module documentation).
+    pub const PERIODIC: Revolutions = Revolutions::UntilPeriodic {
+        tolerance: PERIODIC_TOLERANCE,
+        max: MAX_REVOLUTIONS,
+    };
 }
 
 /// Wheel velocity at the contact in one band, by the three routes [(m/s)²].
@@ -174,10 +185,7 @@ pub fn hybrid_check(
     let (direct_system, simple_system) =
         (system(&models.modal_wheel)?, system(&models.simple_wheel)?);
     let options = SimulationOptions {
-        revolutions: Revolutions::UntilPeriodic {
-            tolerance: PERIODIC_TOLERANCE,
-            max: MAX_REVOLUTIONS,
-        },
+        revolutions: case.revolutions,
         ..SimulationOptions::default()
     };
     let period = case.trajectory.circumference() / case.speed;

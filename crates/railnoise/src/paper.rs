@@ -128,6 +128,7 @@ fn hybrid_new_flat(depth: f64, length: Option<f64>, static_load: f64, speed: f64
             .expect("a single flat fits on the wheel"),
         static_load,
         speed,
+        revolutions: HybridCase::PERIODIC,
     }
 }
 

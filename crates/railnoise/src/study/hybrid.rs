@@ -50,11 +50,12 @@ pub fn hybrid_models_of(case: &Case) -> Result<HybridModels> {
     })
 }
 
-/// The hybrid case of a scenario's case at its speed.
+/// The hybrid case of a scenario's case at its speed, with the scenario's revolutions when it
+/// sets `[simulation] revolutions` (`explicit_revolutions`), else [`HybridCase::PERIODIC`].
 ///
 /// # Errors
 /// A case without a speed.
-pub fn hybrid_case_of(case: &Case) -> Result<HybridCase> {
+pub fn hybrid_case_of(case: &Case, explicit_revolutions: bool) -> Result<HybridCase> {
     let speed = case.speed.ok_or_else(|| Error::Inconsistent {
         message: "speed_kmh is required for the hybrid check".to_string(),
     })?;
@@ -63,6 +64,11 @@ pub fn hybrid_case_of(case: &Case) -> Result<HybridCase> {
         trajectory: case.trajectory.clone(),
         static_load: case.system.static_load,
         speed,
+        revolutions: if explicit_revolutions {
+            case.options.revolutions
+        } else {
+            HybridCase::PERIODIC
+        },
     })
 }
 
