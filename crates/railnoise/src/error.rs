@@ -291,6 +291,54 @@ pub enum Error {
     /// A numerical kernel from a dependency failed (an eigenvalue solver that did not converge).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// A defect's `name` is longer than a label may be; the label is repeated on every row of
+    /// a time history, so a long one multiplies the size of the outputs.
+    #[error(
+        "{}: name is {length} characters long, more than the {limit} allowed for a label",
+        defect_place(*defect, *also)
+    )]
+    NameTooLong {
+        /// One-based index of the `[[defect]]`.
+        defect: usize,
+        /// One-based index of the `[[defect.also]]` entry, when the name is on one.
+        also: Option<usize>,
+        /// Length of the name [characters].
+        length: usize,
+        /// The largest length allowed [characters].
+        limit: usize,
+    },
+    /// A scenario lists more entries of a table than it may.
+    #[error("{table}: {count} entries, more than the {limit} a scenario may list")]
+    TooManyEntries {
+        /// The table (`[[defect]]`, or the `[[defect.also]]` of one `[[defect]]`).
+        table: String,
+        /// Entries given.
+        count: usize,
+        /// The largest number allowed.
+        limit: usize,
+    },
+    /// Two cases of a scenario would carry the same label, so their rows could not be told
+    /// apart.
+    #[error(
+        "[[defect]] {first} and [[defect]] {second} are both labelled {label:?}; their rows \
+         could not be told apart: give each a distinct `name`"
+    )]
+    DuplicateLabel {
+        /// One-based index of the first defect with the label.
+        first: usize,
+        /// One-based index of the second.
+        second: usize,
+        /// The label they share.
+        label: String,
+    },
+}
+
+/// Where a defect's key sits: `[[defect]] 2` or `[[defect]] 2, [[defect.also]] 1`.
+fn defect_place(defect: usize, also: Option<usize>) -> String {
+    match also {
+        Some(also) => format!("[[defect]] {defect}, [[defect.also]] {also}"),
+        None => format!("[[defect]] {defect}"),
+    }
 }
 
 impl Error {

@@ -33,6 +33,8 @@ pub struct MeasuredProfile {
     pub source_name: String,
     /// The surface it was measured on. The excitation is the same either way (Appendix A).
     pub surface: Surface,
+    /// Largest |depth| over the samples [m]: a bump counts as much as a dent.
+    largest_depth: f64,
     profile: SampledProfile,
     trajectory: TabulatedTrajectory,
 }
@@ -152,6 +154,7 @@ impl MeasuredProfile {
                 "positions must be finite and strictly increasing, depths finite".to_string(),
             ));
         }
+        let largest_depth = depths.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
         let profile = SampledProfile::new(positions, depths);
         let (first, last) = profile.span();
         let reach = profile.reach(radius);
@@ -170,6 +173,7 @@ impl MeasuredProfile {
         Ok(MeasuredProfile {
             source_name: source_name.to_string(),
             surface,
+            largest_depth,
             profile,
             trajectory,
         })
@@ -178,6 +182,17 @@ impl MeasuredProfile {
     /// The sampled profile depth.
     pub fn profile(&self) -> &SampledProfile {
         &self.profile
+    }
+
+    /// Largest |depth| over the samples [m], for the plausibility checks of a scenario.
+    pub fn largest_depth(&self) -> f64 {
+        self.largest_depth
+    }
+
+    /// Distance from the first sample to the last [m].
+    pub fn length(&self) -> f64 {
+        let (first, last) = self.profile.span();
+        last - first
     }
 
     /// x₀ and dx₀/dz₀ at z₀ (the rolling-circle envelope, tabulated).

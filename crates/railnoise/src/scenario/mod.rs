@@ -92,6 +92,21 @@ fn is_default<T: Default + PartialEq>(value: &T) -> bool {
 /// The paper's wheel radius [m], for commands run on a scenario without a `[wheel]`.
 pub const DEFAULT_WHEEL_RADIUS_M: f64 = 0.46;
 
+/// Most `[[defect]]` tables a scenario may list. Each is its own time integration of several
+/// wheel revolutions (seconds of work, megabytes of history), so a thousand is already hours of
+/// running and far more than a study needs, while a million would exhaust memory in parsing.
+pub const MAX_DEFECTS: usize = 1000;
+
+/// Most `[[defect.also]]` entries one `[[defect]]` may list. A wheel carries a handful of flats;
+/// a hundred leaves room for a densely measured tread, and every entry is evaluated at every
+/// integration step.
+pub const MAX_ALSO: usize = 100;
+
+/// Longest `name` of a defect [characters]. The name labels every row of the time history and
+/// every legend entry: 200 characters holds any descriptive label (a site, a date, a wheel
+/// number) while bounding what it adds to a history of a hundred thousand rows to 20 MB.
+pub const MAX_NAME_CHARS: usize = 200;
+
 /// One runnable case: a wheel with its defects on a track under a load.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Case {
@@ -119,8 +134,30 @@ impl Scenario {
     ///
     /// # Errors
     /// [`Error::Scenario`] with the TOML parser's message (line, column, the offending key).
+    /// [`Error::TooManyEntries`] beyond [`MAX_DEFECTS`] or [`MAX_ALSO`]; [`Error::NameTooLong`]
+    /// beyond [`MAX_NAME_CHARS`].
     pub fn from_toml(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Scenario(e.to_string().trim_end().to_string()))
+        let scenario: Self = toml::from_str(text)
+            .map_err(|e| Error::Scenario(e.to_string().trim_end().to_string()))?;
+        scenario.check_sizes()?;
+        Ok(scenario)
+    }
+
+    /// Checks the number of cases and the length of names, before anything is built from them.
+    ///
+    /// # Errors
+    /// [`Error::TooManyEntries`] or [`Error::NameTooLong`].
+    pub fn check_sizes(&self) -> Result<()> {
+        at_most("[[defect]]", self.defect.len(), MAX_DEFECTS)?;
+        for (i, spec) in self.defect.iter().enumerate() {
+            let table = format!("the [[defect.also]] of [[defect]] {}", i + 1);
+            at_most(&table, spec.also().len(), MAX_ALSO)?;
+            name_length(spec, i + 1, None)?;
+            for (j, other) in spec.also().iter().enumerate() {
+                name_length(other, i + 1, Some(j + 1))?;
+            }
+        }
+        Ok(())
     }
 
     /// The built-in reference scenario.
@@ -136,6 +173,7 @@ impl Scenario {
     ///
     /// Returns the notes of implausible values that were let through.
     pub fn check(&self) -> Result<Vec<String>> {
+        self.check_sizes()?;
         let mut checker = Checker {
             allow_out_of_range: self.simulation.allow_out_of_range,
             warnings: Vec::new(),
@@ -213,7 +251,8 @@ impl Scenario {
     /// `read_file` fetches files the scenario names (measured profiles).
     ///
     /// # Errors
-    /// A missing table; the first invalid value, with the table it is in.
+    /// A missing table; the first invalid value, with the table it is in; a measured profile
+    /// whose depth or length is implausible (unless allowed); two cases with the same label.
     pub fn cases(&self, read_file: ReadFile) -> Result<Vec<Case>> {
         let notes = self.check()?;
         if self.defect.is_empty() {
@@ -235,7 +274,9 @@ impl Scenario {
             .map_err(|e| e.within("[simulation]"))?;
         let system = CoupledSystem::new(lumped, track.state_space.clone(), contact, load)?;
         let patch = self.patch_length(&contact, load);
-        self.defect
+        let allow = self.simulation.allow_out_of_range;
+        let cases = self
+            .defect
             .iter()
             .enumerate()
             .map(|(i, spec)| {
@@ -244,6 +285,8 @@ impl Scenario {
                     .trajectory(radius, read_file)
                     .map_err(|e| e.within(&context))?;
                 let mut warnings = notes.clone();
+                warnings
+                    .extend(profile_ranges(&trajectory, allow).map_err(|e| e.within(&context))?);
                 warnings.extend(short_flats(&context, &trajectory, patch));
                 Ok(Case {
                     label: spec.label(&trajectory),
@@ -256,7 +299,9 @@ impl Scenario {
                     warnings,
                 })
             })
-            .collect()
+            .collect::<Result<Vec<Case>>>()?;
+        distinct_labels(&cases)?;
+        Ok(cases)
     }
 
     /// Length of the Hertz contact patch along the rail under the static load [m].
@@ -269,6 +314,75 @@ impl Scenario {
 /// The context of a `[[defect]]` (one-based, with its kind).
 fn defect_context(i: usize, spec: &DefectSpec) -> String {
     format!("[[defect]] {} ({})", i + 1, defect::kebab(spec.kind()))
+}
+
+/// Refuses more than `limit` entries of `table`.
+fn at_most(table: &str, count: usize, limit: usize) -> Result<()> {
+    if count > limit {
+        return Err(Error::TooManyEntries {
+            table: table.to_string(),
+            count,
+            limit,
+        });
+    }
+    Ok(())
+}
+
+/// Refuses a `name` longer than [`MAX_NAME_CHARS`] (counted in characters, as a reader sees it).
+fn name_length(spec: &DefectSpec, defect: usize, also: Option<usize>) -> Result<()> {
+    let length = spec.name().map_or(0, |n| n.chars().count());
+    if length > MAX_NAME_CHARS {
+        return Err(Error::NameTooLong {
+            defect,
+            also,
+            length,
+            limit: MAX_NAME_CHARS,
+        });
+    }
+    Ok(())
+}
+
+/// Refuses two cases with one label: their rows in the outputs would be indistinguishable.
+/// Unnamed identical defects are refused too, rather than renamed, so that every label in the
+/// outputs is one the scenario (or its defects' dimensions) gives.
+fn distinct_labels(cases: &[Case]) -> Result<()> {
+    let mut seen = std::collections::HashMap::new();
+    for (i, case) in cases.iter().enumerate() {
+        if let Some(first) = seen.insert(case.label.as_str(), i) {
+            return Err(Error::DuplicateLabel {
+                first: first + 1,
+                second: i + 1,
+                label: case.label.clone(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Checks the largest |depth| and the length of every measured profile of a trajectory
+/// against the `[[defect]]` ranges of `depth_mm` and `length_mm`, as for the other kinds: a
+/// profile in the wrong unit would otherwise run and give absurd forces.
+///
+/// Returns the notes of implausible profiles let through by `allow_out_of_range`.
+fn profile_ranges(trajectory: &WheelTrajectory, allow: bool) -> Result<Vec<String>> {
+    let mut notes = Vec::new();
+    for placed in trajectory.defects() {
+        if let Defect::Measured(profile) = &placed.defect {
+            let mut checker = Checker {
+                allow_out_of_range: allow,
+                warnings: Vec::new(),
+            };
+            let context = format!("profile {}", profile.source_name);
+            checker
+                .check("[[defect]]", "depth_mm", None, profile.largest_depth() / MM)
+                .map_err(|e| e.within(format!("{context} (its largest |depth|)")))?;
+            checker
+                .check("[[defect]]", "length_mm", None, profile.length() / MM)
+                .map_err(|e| e.within(format!("{context} (first to last sample)")))?;
+            notes.extend(checker.warnings.iter().map(|w| format!("{context}: {w}")));
+        }
+    }
+    Ok(notes)
 }
 
 fn missing(table: &str, needed_by: &str) -> Error {
@@ -567,6 +681,136 @@ mod tests {
         assert!(Scenario::reference().cases(&no_files).unwrap()[0]
             .warnings
             .is_empty());
+    }
+
+    /// The reference scenario with `extra` defects appended.
+    fn with_defects(extra: &str) -> String {
+        format!("{REFERENCE_SCENARIO}\n{extra}")
+    }
+
+    #[test]
+    fn a_long_name_is_refused_with_its_index_and_length() {
+        let long = "x".repeat(MAX_NAME_CHARS + 1);
+        let text = with_defects(&format!(
+            "[[defect]]\nkind = \"new-flat\"\ndepth_mm = 1.0\nname = \"{long}\"\n"
+        ));
+        let err = Scenario::from_toml(&text).unwrap_err();
+        assert_eq!(
+            err,
+            Error::NameTooLong {
+                defect: 2,
+                also: None,
+                length: 201,
+                limit: 200
+            }
+        );
+        assert!(
+            err.to_string().starts_with("[[defect]] 2: name is 201"),
+            "{err}"
+        );
+        let fits = "y".repeat(MAX_NAME_CHARS);
+        let text = REFERENCE_SCENARIO.replace(
+            "depth_mm = 2.0",
+            &format!("name = \"{fits}\"\ndepth_mm = 2.0"),
+        );
+        assert!(Scenario::from_toml(&text).is_ok());
+    }
+
+    #[test]
+    fn too_many_defects_are_refused_after_parsing() {
+        let one = "[[defect]]\nkind = \"new-flat\"\ndepth_mm = 1.0\n";
+        let err = Scenario::from_toml(&one.repeat(MAX_DEFECTS + 1)).unwrap_err();
+        assert!(
+            matches!(&err, Error::TooManyEntries { table, count: 1001, limit: 1000 } if table == "[[defect]]"),
+            "{err}"
+        );
+        let also = "[[defect.also]]\nkind = \"new-flat\"\ndepth_mm = 1.0\nposition_mm = 1.0\n";
+        let err = Scenario::from_toml(&with_defects(&also.repeat(MAX_ALSO + 1))).unwrap_err();
+        assert!(
+            matches!(
+                &err,
+                Error::TooManyEntries {
+                    count: 101,
+                    limit: 100,
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        assert!(err.to_string().contains("[[defect]] 1"), "{err}");
+    }
+
+    #[test]
+    fn two_cases_with_one_label_are_refused() {
+        let named = "[[defect]]\nkind = \"new-flat\"\ndepth_mm = 1.0\nname = \"A\"\n";
+        let text = format!("{}{named}{named}", with_defects(""));
+        let err = Scenario::from_toml(&text)
+            .unwrap()
+            .cases(&no_files)
+            .unwrap_err();
+        assert_eq!(
+            err,
+            Error::DuplicateLabel {
+                first: 2,
+                second: 3,
+                label: "A".to_string()
+            }
+        );
+        let unnamed = "[[defect]]\nkind = \"new-flat\"\ndepth_mm = 1.0\n";
+        let text = format!("{}{unnamed}{unnamed}", with_defects(""));
+        let err = Scenario::from_toml(&text)
+            .unwrap()
+            .cases(&no_files)
+            .unwrap_err();
+        assert!(
+            err.to_string().contains("give each a distinct `name`"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn a_measured_profile_is_checked_against_the_defect_ranges() {
+        let text = REFERENCE_SCENARIO.replace(
+            "kind = \"rounded-flat\"\ndepth_mm = 2.0\nlength_mm = 121.0",
+            "kind = \"profile\"\nfile = \"p.csv\"",
+        );
+        let bump = |_: &str| -> std::result::Result<String, String> {
+            Ok("position_mm,depth_mm\n0,0\n50,-1000000\n100,0\n".to_string())
+        };
+        let scenario = Scenario::from_toml(&text).unwrap();
+        let err = scenario.cases(&bump).unwrap_err();
+        assert!(
+            matches!(err.root(), Error::Implausible { key, value, .. } if key == "depth_mm" && *value == 1e6),
+            "{err}"
+        );
+        assert!(
+            err.to_string()
+                .contains("profile p.csv (its largest |depth|)"),
+            "{err}"
+        );
+        let mut allowed = scenario.clone();
+        allowed.simulation.allow_out_of_range = true;
+        let cases = allowed.cases(&bump).unwrap();
+        assert!(
+            cases[0]
+                .warnings
+                .iter()
+                .any(|w| w.starts_with("profile p.csv: ")),
+            "{:?}",
+            cases[0].warnings
+        );
+        let short = |_: &str| -> std::result::Result<String, String> {
+            Ok("position_mm,depth_mm\n0,0\n0.25,0.5\n0.5,0\n".to_string())
+        };
+        let err = scenario.cases(&short).unwrap_err();
+        assert!(
+            matches!(err.root(), Error::Implausible { key, .. } if key == "length_mm"),
+            "{err}"
+        );
+        let good = |_: &str| -> std::result::Result<String, String> {
+            Ok("position_mm,depth_mm\n0,0\n50,1\n100,0\n".to_string())
+        };
+        assert!(scenario.cases(&good).is_ok());
     }
 
     #[test]
