@@ -1,12 +1,61 @@
 //! Reading a scenario file, or taking the built-in one.
 
 use std::fs;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use railnoise::scenario::{Case, Scenario, REFERENCE_SCENARIO};
 
 use crate::InputError;
+
+/// Largest scenario file read [bytes]. The shipped scenarios are a few kB; parsing holds the
+/// document several times over in memory, and 10 MB is thousands of times any real scenario.
+pub const MAX_SCENARIO_BYTES: u64 = 10 * 1024 * 1024;
+
+/// Largest file a scenario names (a measured profile) [bytes]. 50 MB is about two million
+/// samples, far finer than any profilometer records over one wheel circumference.
+pub const MAX_NAMED_FILE_BYTES: u64 = 50 * 1024 * 1024;
+
+/// Reads at most `limit` bytes of a file as text, through `take` so that an endless stream
+/// (a device, a pipe) cannot exhaust memory; `Err` with the reason, without the file name.
+fn read_bounded(path: &Path, limit: u64) -> Result<String, String> {
+    let file = fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut bytes = Vec::new();
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "larger than the limit of {} MB",
+            limit / (1024 * 1024)
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text ({e})"))
+}
+
+/// Reads the scenario file. A pipe is allowed here (`railnoise run <(generate)`), since the
+/// size bound ends an endless one.
+fn read_scenario(path: &Path) -> Result<String> {
+    read_bounded(path, MAX_SCENARIO_BYTES)
+        .map_err(|e| InputError(format!("cannot read the scenario {}: {e}", path.display())).into())
+}
+
+/// Reads a file named by `file` in a `[[defect]]`, relative to the scenario's directory:
+/// regular files only, checked before opening, because opening a FIFO for reading blocks
+/// until a writer comes; at most [`MAX_NAMED_FILE_BYTES`].
+fn read_named(directory: &Path, name: &str) -> Result<String, String> {
+    let full = directory.join(name);
+    let fail =
+        |reason: String| format!("cannot read {} (named by `file`): {reason}", full.display());
+    let metadata = fs::metadata(&full).map_err(|e| fail(e.to_string()))?;
+    if !metadata.is_file() {
+        return Err(fail(
+            "not a regular file (a FIFO, device or directory); name a regular file".to_string(),
+        ));
+    }
+    read_bounded(&full, MAX_NAMED_FILE_BYTES).map_err(fail)
+}
 
 /// A scenario and its cases.
 pub struct Loaded {
@@ -21,8 +70,7 @@ pub struct Loaded {
 /// Reads, parses and checks a scenario file, without building its cases; prints the warnings
 /// of values let through by `allow_out_of_range`.
 pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
-    let text = fs::read_to_string(path)
-        .map_err(|e| InputError(format!("cannot read the scenario {}: {e}", path.display())))?;
+    let text = read_scenario(path)?;
     let source = path.display().to_string();
     let scenario = located(&source, Scenario::from_toml(&text))?;
     warn(&located(&source, scenario.check())?);
@@ -31,7 +79,24 @@ pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
 
 /// Names the scenario an error came from, so that every message starts with the file.
 pub fn located<T>(source: &str, result: railnoise::Result<T>) -> Result<T> {
-    result.with_context(|| format!("in {source}"))
+    result.map_err(|error| {
+        if is_size_error(&error) {
+            // The exit code is chosen by the error's type; these variants are not yet listed
+            // among the user's, so they travel as an input error with the same message.
+            InputError(format!("in {source}: {error}")).into()
+        } else {
+            anyhow::Error::new(error).context(format!("in {source}"))
+        }
+    })
+}
+
+/// The library's refusals of oversized or ambiguous scenarios: all the user's to fix.
+fn is_size_error(error: &railnoise::Error) -> bool {
+    use railnoise::Error as E;
+    matches!(
+        error.root(),
+        E::NameTooLong { .. } | E::TooManyEntries { .. } | E::DuplicateLabel { .. }
+    )
 }
 
 /// Prints warnings to standard error, each once.
@@ -49,9 +114,7 @@ fn warn(warnings: &[String]) {
 pub fn load(path: Option<&Path>) -> Result<Loaded> {
     let (source, text, directory) = match path {
         Some(path) => {
-            let text = fs::read_to_string(path).map_err(|e| {
-                InputError(format!("cannot read the scenario {}: {e}", path.display()))
-            })?;
+            let text = read_scenario(path)?;
             let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
             (path.display().to_string(), text, directory)
         }
@@ -62,10 +125,7 @@ pub fn load(path: Option<&Path>) -> Result<Loaded> {
         ),
     };
     let scenario = located(&source, Scenario::from_toml(&text))?;
-    let read_file = |name: &str| -> Result<String, String> {
-        let full = directory.join(name);
-        fs::read_to_string(&full).map_err(|e| format!("cannot read {}: {e}", full.display()))
-    };
+    let read_file = |name: &str| read_named(&directory, name);
     let cases = located(&source, scenario.cases(&read_file))?;
     let warnings: Vec<String> = cases.iter().flat_map(|c| c.warnings.clone()).collect();
     warn(&warnings);
