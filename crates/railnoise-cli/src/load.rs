@@ -4,7 +4,7 @@ use std::fs;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use railnoise::scenario::{Case, Scenario, REFERENCE_SCENARIO};
 
 use crate::InputError;
@@ -79,24 +79,7 @@ pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
 
 /// Names the scenario an error came from, so that every message starts with the file.
 pub fn located<T>(source: &str, result: railnoise::Result<T>) -> Result<T> {
-    result.map_err(|error| {
-        if is_size_error(&error) {
-            // The exit code is chosen by the error's type; these variants are not yet listed
-            // among the user's, so they travel as an input error with the same message.
-            InputError(format!("in {source}: {error}")).into()
-        } else {
-            anyhow::Error::new(error).context(format!("in {source}"))
-        }
-    })
-}
-
-/// The library's refusals of oversized or ambiguous scenarios: all the user's to fix.
-fn is_size_error(error: &railnoise::Error) -> bool {
-    use railnoise::Error as E;
-    matches!(
-        error.root(),
-        E::NameTooLong { .. } | E::TooManyEntries { .. } | E::DuplicateLabel { .. }
-    )
+    result.with_context(|| format!("in {source}"))
 }
 
 /// Prints warnings to standard error, each once.

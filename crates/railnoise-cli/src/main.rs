@@ -219,7 +219,10 @@ fn is_internal(error: &railnoise::Error) -> bool {
         | E::ModalData { .. }
         | E::RecordTooShort { .. }
         | E::BandNotResolved { .. }
-        | E::TimeStepTooCoarseForBands { .. } => false,
+        | E::TimeStepTooCoarseForBands { .. }
+        | E::NameTooLong { .. }
+        | E::TooManyEntries { .. }
+        | E::DuplicateLabel { .. } => false,
         // `root()` never returns `In`; a variant added to the library later is not known to be
         // the user's until it is listed here.
         _ => true,
