@@ -291,6 +291,41 @@ pub enum Error {
     /// A numerical kernel from a dependency failed (an eigenvalue solver that did not converge).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// A run would take more RK4 steps than its limit: steps a revolution (its period over
+    /// the step) times the revolutions.
+    #[error(
+        "this run would take {} RK4 steps ({} of {} ms at a step of {} µs, {states} states, \
+         {}), more than [simulation] max_steps = {limit}; raise speed_kmh (now {}), {}, ask \
+         for fewer [simulation] revolutions (or max_revolutions), or raise [simulation] \
+         max_steps",
+        Unit::NONE.number(crate::units::significant(*steps, 3)),
+        count(*revolutions, "revolution"),
+        Unit::NONE.number(crate::units::significant(*revolution_ms, 4)),
+        Unit::NONE.number(crate::units::significant(*step_us, 4)),
+        history(*history_mb),
+        Unit::NONE.number(*speed_kmh),
+        step_hint(*automatic_step)
+    )]
+    TooMuchWork {
+        /// RK4 steps the run would take (a count in f64: it may exceed every integer type).
+        steps: f64,
+        /// The most steps allowed ([simulation] max_steps).
+        limit: u64,
+        /// The speed [km/h].
+        speed_kmh: f64,
+        /// The step [µs].
+        step_us: f64,
+        /// Whether the step is the automatic one (set by the stiffest part of the system).
+        automatic_step: bool,
+        /// One wheel revolution [ms].
+        revolution_ms: f64,
+        /// Revolutions integrated at most.
+        revolutions: usize,
+        /// States advanced at each step.
+        states: usize,
+        /// Memory of the history kept, one revolution at a time [MB]; 0 without one.
+        history_mb: f64,
+    },
 }
 
 impl Error {
@@ -330,6 +365,42 @@ impl Error {
             Error::In { error, .. } => error.root(),
             other => other,
         }
+    }
+}
+
+/// "1 revolution", "3 revolutions".
+fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// The memory of a history in words.
+fn history(megabytes: f64) -> String {
+    let (size, unit) = if megabytes < 1e3 {
+        (megabytes, "MB")
+    } else {
+        (megabytes / 1e3, "GB")
+    };
+    if megabytes > 0.0 {
+        format!(
+            "a history of {} {unit}",
+            Unit::NONE.number(crate::units::significant(size, 3))
+        )
+    } else {
+        "no history".to_string()
+    }
+}
+
+/// How to lengthen the step: the user's own, or what sets the automatic one.
+fn step_hint(automatic: bool) -> &'static str {
+    if automatic {
+        "soften or weigh down the stiffest part of the system (it sets the automatic step, \
+         see [simulation] time_step_us)"
+    } else {
+        "use a longer [simulation] time_step_us"
     }
 }
 

@@ -16,10 +16,11 @@ use crate::interaction::kernel::{
 };
 use crate::interaction::monitor::{ContactSample, ImpactMonitor};
 use crate::interaction::settle::SettleBound;
+use crate::interaction::work::check_limit;
 use crate::interaction::CoupledSystem;
 use crate::interaction::ImpactSummary;
 use crate::interaction::TimeHistory;
-use crate::interaction::{automatic_time_step, stability_limit};
+use crate::interaction::{automatic_time_step, stability_limit, WorkEstimate, DEFAULT_MAX_STEPS};
 use crate::units::{require_positive, Unit};
 
 /// Steps between two checks of whether the response has settled.
@@ -59,6 +60,11 @@ pub struct SimulationOptions {
     /// its sampling rate, so a run whose spectra are wanted up to f needs h ≤ 1/(2f) however
     /// soft the system. `None`: the automatic step alone. A user step is not changed.
     pub max_automatic_step: Option<f64>,
+    /// Most RK4 steps of a run, over all its revolutions (for
+    /// [`Revolutions::UntilPeriodic`], over the most it may take); a run that would take
+    /// more is refused before it starts with [`Error::TooMuchWork`]. Default
+    /// [`DEFAULT_MAX_STEPS`](crate::interaction::DEFAULT_MAX_STEPS).
+    pub max_steps: u64,
 }
 
 impl Default for SimulationOptions {
@@ -70,6 +76,7 @@ impl Default for SimulationOptions {
             record_history: true,
             stop_when_settled: false,
             max_automatic_step: None,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }
@@ -123,8 +130,10 @@ impl Simulator {
     ///
     /// # Errors
     /// A non-positive step, or one beyond the stability limit at the static load; a system
-    /// whose eigenvalues cannot be computed.
+    /// whose eigenvalues cannot be computed; a `max_steps` of 0 or beyond
+    /// [`MAX_STEPS_CEILING`](crate::interaction::MAX_STEPS_CEILING).
     pub fn new(system: CoupledSystem, options: SimulationOptions) -> Result<Self> {
+        check_limit(options.max_steps)?;
         let target_step = match options.time_step {
             Some(step) => {
                 require_positive("time_step", step, Unit::S)?;
@@ -151,6 +160,17 @@ impl Simulator {
         })
     }
 
+    /// The work of a run whose revolution lasts `period` [s].
+    pub fn work(&self, period: f64) -> WorkEstimate {
+        WorkEstimate::new(
+            period,
+            self.target_step,
+            revolution_count(&self.options.revolutions),
+            self.system.state_len(),
+            self.options.record_history,
+        )
+    }
+
     /// The system being run.
     pub fn system(&self) -> &CoupledSystem {
         &self.system
@@ -159,12 +179,18 @@ impl Simulator {
     /// Runs the wheel over its defects at a speed [m/s].
     ///
     /// # Errors
-    /// A non-positive speed; a user step beyond the stability limit at the run's peak force;
+    /// A non-positive speed; more steps than [`SimulationOptions::max_steps`] (checked before
+    /// anything is allocated); a user step beyond the stability limit at the run's peak force;
     /// divergence; no periodic state within the allowed revolutions.
     pub fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
         require_positive("speed", speed, Unit::M_PER_S)?;
         let period = trajectory.circumference() / speed;
-        let steps_per_revolution = (period / self.target_step).ceil().max(1.0) as usize;
+        let steps_per_revolution = self.work(period).within(
+            self.options.max_steps,
+            speed,
+            self.target_step,
+            self.options.time_step.is_none(),
+        )?;
         let grid = Grid {
             speed,
             step: period / steps_per_revolution as f64,
@@ -283,9 +309,10 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
 
     fn revolutions(mut self) -> Result<ImpactResponse> {
         let options = &self.simulator.options;
-        let (count, tolerance) = match options.revolutions {
-            Revolutions::Count(n) => (n.max(1), None),
-            Revolutions::UntilPeriodic { tolerance, max } => (max.max(2), Some(tolerance)),
+        let count = revolution_count(&options.revolutions);
+        let tolerance = match options.revolutions {
+            Revolutions::Count(_) => None,
+            Revolutions::UntilPeriodic { tolerance, .. } => Some(tolerance),
         };
         let settle = if count == 1 {
             self.simulator.settle.as_ref()
@@ -468,6 +495,15 @@ fn record_sample(history: &mut TimeHistory, time: f64, contact: &ContactState, x
     history.rail_displacement.push(contact.rail_displacement);
     history.trajectory.push(x0);
     history.gap.push(-contact.compression);
+}
+
+/// Revolutions a run integrates at most: a count is at least one, and periodicity compares
+/// at least two.
+fn revolution_count(revolutions: &Revolutions) -> usize {
+    match *revolutions {
+        Revolutions::Count(n) => n.max(1),
+        Revolutions::UntilPeriodic { max, .. } => max.max(2),
+    }
 }
 
 /// Largest change of any state over a revolution relative to that state's range of motion.

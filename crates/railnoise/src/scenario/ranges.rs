@@ -280,6 +280,14 @@ pub const RANGES: &[KeyRange] = &[
         [0.01, 100.0],
     ),
     key(
+        "[simulation]",
+        "max_steps",
+        Some("max_steps"),
+        Unit::NONE,
+        Positive,
+        [1e4, 1e9],
+    ),
+    key(
         "[spectra]",
         "max_band_hz",
         None,

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::interaction::{Revolutions, SimulationOptions};
+use crate::interaction::{Revolutions, SimulationOptions, DEFAULT_MAX_STEPS};
 use crate::scenario::{keyed, Checker};
 use crate::units::{count_error, US};
 
@@ -50,6 +50,11 @@ pub struct SimulationSpec {
     /// Most revolutions tried for `"until-periodic"`; default 50.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_revolutions: Option<usize>,
+    /// Most RK4 steps of a run over all its revolutions (of each point of a sweep); default
+    /// 20 000 000 ([`DEFAULT_MAX_STEPS`]). A run that would take more is refused before it
+    /// starts, whatever `allow_out_of_range`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_steps: Option<u64>,
     /// Run values outside their plausible range (they are refused otherwise); default false.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub allow_out_of_range: bool,
@@ -90,6 +95,7 @@ impl SimulationSpec {
             record_history: true,
             stop_when_settled: false,
             max_automatic_step: None,
+            max_steps: self.max_steps.unwrap_or(DEFAULT_MAX_STEPS),
         })
     }
 
@@ -99,7 +105,9 @@ impl SimulationSpec {
     /// The first value outside its domain or, unless allowed, its plausible range.
     pub fn check(&self, checker: &mut Checker) -> Result<()> {
         checker.optional(TABLE, "time_step_us", self.time_step_us)?;
-        checker.optional(TABLE, "periodic_tolerance", self.periodic_tolerance)
+        checker.optional(TABLE, "periodic_tolerance", self.periodic_tolerance)?;
+        // A count, checked as a number: the cast to f64 rounds but cannot overflow.
+        checker.optional(TABLE, "max_steps", self.max_steps.map(|n| n as f64))
     }
 
     /// Maps an error the simulation raised about a library parameter to this table's key.

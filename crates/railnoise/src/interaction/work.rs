@@ -1,0 +1,165 @@
+//! The work of a run, estimated before anything is allocated or integrated.
+//!
+//! A run takes ⌈T/h⌉ RK4 steps a revolution over its revolutions, each step costing in
+//! proportion to the states, and holds the history of one revolution at a time (seven
+//! arrays of f64). A very slow speed, a very short step or a very stiff part makes these
+//! counts astronomically large; they are counted in f64, so that none overflows, and refused
+//! above [`SimulationOptions::max_steps`](crate::interaction::SimulationOptions::max_steps)
+//! before any of them becomes a `usize`.
+
+use crate::error::{Allowed, Error, Result};
+use crate::units::Unit;
+
+/// Default most RK4 steps of one run (each point of a sweep alone).
+///
+/// 20 million steps take about 1.3 s of CPU for the reference case (8 states, about 63 ns a
+/// step measured, history included) and some seconds for the largest systems, and a history
+/// kept of that many steps holds 20 × 10⁶ × 56 B = 1.12 GB: as much as a run on an ordinary
+/// machine should take without being asked. The reference run takes 24 307 steps, and one
+/// revolution at the lowest plausible speed (1 km/h) with its automatic step about 2 million.
+pub const DEFAULT_MAX_STEPS: u64 = 20_000_000;
+
+/// Largest accepted [`SimulationOptions::max_steps`](crate::interaction::SimulationOptions::max_steps):
+/// the most f64 samples one array can hold (`isize::MAX` bytes); a larger limit could not be
+/// honoured by a history anyway.
+pub const MAX_STEPS_CEILING: u64 = isize::MAX as u64 / 8;
+
+/// Bytes of history a recorded step holds: seven arrays of f64.
+const HISTORY_BYTES_PER_STEP: f64 = 7.0 * 8.0;
+
+/// The work of a run, counted in f64.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WorkEstimate {
+    /// RK4 steps a revolution, ⌈T/h⌉ (at least 1).
+    pub steps_per_revolution: f64,
+    /// Revolutions integrated at most.
+    pub revolutions: usize,
+    /// States advanced at each step.
+    pub states: usize,
+    /// Whether a history is kept.
+    pub record_history: bool,
+}
+
+impl WorkEstimate {
+    /// The work of `revolutions` revolutions of `period` [s] at a step of `step` [s].
+    pub fn new(
+        period: f64,
+        step: f64,
+        revolutions: usize,
+        states: usize,
+        record_history: bool,
+    ) -> Self {
+        WorkEstimate {
+            steps_per_revolution: (period / step).ceil().max(1.0),
+            revolutions,
+            states,
+            record_history,
+        }
+    }
+
+    /// RK4 steps of the whole run.
+    pub fn steps(&self) -> f64 {
+        self.steps_per_revolution * self.revolutions as f64
+    }
+
+    /// Bytes of the history held (one revolution at a time); 0 without a history.
+    pub fn history_bytes(&self) -> f64 {
+        if self.record_history {
+            self.steps_per_revolution * HISTORY_BYTES_PER_STEP
+        } else {
+            0.0
+        }
+    }
+
+    /// The steps of a revolution as a count, if the whole run is within `limit` steps.
+    ///
+    /// # Errors
+    /// [`Error::TooMuchWork`] above the limit; `speed` [m/s], `step` [s] and `automatic` (the
+    /// step was not the user's) say what drives it.
+    pub fn within(&self, limit: u64, speed: f64, step: f64, automatic: bool) -> Result<usize> {
+        let steps = self.steps();
+        // Written so that a NaN count is refused as well.
+        if !(steps <= limit as f64) {
+            return Err(Error::TooMuchWork {
+                steps,
+                limit,
+                speed_kmh: speed * 3.6,
+                step_us: step * 1e6,
+                automatic_step: automatic,
+                revolution_ms: self.steps_per_revolution * step * 1e3,
+                revolutions: self.revolutions,
+                states: self.states,
+                history_mb: self.history_bytes() / 1e6,
+            });
+        }
+        // Within a limit that is at most MAX_STEPS_CEILING, so the count fits.
+        Ok(self.steps_per_revolution as usize)
+    }
+}
+
+/// Checks a limit of steps: at least one, and one a history could hold.
+///
+/// # Errors
+/// [`Error::OutOfRange`] for `max_steps`.
+pub(crate) fn check_limit(limit: u64) -> Result<()> {
+    if (1..=MAX_STEPS_CEILING).contains(&limit) {
+        return Ok(());
+    }
+    Err(Error::OutOfRange {
+        parameter: "max_steps".to_string(),
+        value: limit as f64,
+        unit: Unit::NONE,
+        allowed: Allowed::Text(format!(
+            "between 1 and {MAX_STEPS_CEILING} (the most samples one array can hold)"
+        )),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_one_second_revolution_at_five_microseconds_is_200_000_steps() {
+        let work = WorkEstimate::new(1.0, 5e-6, 1, 8, true);
+        assert_eq!(work.steps(), 200_000.0);
+        assert_eq!(work.history_bytes(), 200_000.0 * 56.0);
+        assert_eq!(
+            work.within(DEFAULT_MAX_STEPS, 1.0, 5e-6, true).unwrap(),
+            200_000
+        );
+        let three = WorkEstimate::new(1.0, 5e-6, 3, 8, false);
+        assert_eq!(three.steps(), 600_000.0);
+        assert_eq!(three.history_bytes(), 0.0);
+    }
+
+    #[test]
+    fn counts_beyond_any_integer_are_refused_with_their_numbers() {
+        // 1e-320 m/s: the period overflows to infinity, and the count with it.
+        let period = 2.89 / 1e-320;
+        let work = WorkEstimate::new(period, 5e-6, usize::MAX, 8, true);
+        let error = work
+            .within(DEFAULT_MAX_STEPS, 1e-320, 5e-6, true)
+            .unwrap_err();
+        match error {
+            Error::TooMuchWork { steps, limit, .. } => {
+                assert!(steps.is_infinite());
+                assert_eq!(limit, DEFAULT_MAX_STEPS);
+            }
+            other => panic!("expected TooMuchWork, got {other}"),
+        }
+        let just_over = WorkEstimate::new(1.0, 5e-6, 101, 8, true);
+        assert!(just_over
+            .within(DEFAULT_MAX_STEPS, 1.0, 5e-6, false)
+            .is_err());
+        assert!(just_over.within(21_000_000, 1.0, 5e-6, false).is_ok());
+    }
+
+    #[test]
+    fn a_limit_is_at_least_one_and_one_a_history_can_hold() {
+        assert!(check_limit(0).is_err());
+        assert!(check_limit(1).is_ok());
+        assert!(check_limit(MAX_STEPS_CEILING).is_ok());
+        assert!(check_limit(u64::MAX).is_err());
+    }
+}
