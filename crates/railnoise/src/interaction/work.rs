@@ -78,8 +78,8 @@ impl WorkEstimate {
     /// step was not the user's) say what drives it.
     pub fn within(&self, limit: u64, speed: f64, step: f64, automatic: bool) -> Result<usize> {
         let steps = self.steps();
-        // Written so that a NaN count is refused as well.
-        if !(steps <= limit as f64) {
+        // A NaN count is refused as well as a large one.
+        if steps.is_nan() || steps > limit as f64 {
             return Err(Error::TooMuchWork {
                 steps,
                 limit,
