@@ -512,3 +512,57 @@ fn relative_change(start: &[f64], end: &[f64], range: &[f64], len: usize) -> f64
         .map(|i| (end[i] - start[i]).abs() / range[i].max(f64::MIN_POSITIVE))
         .fold(0.0, f64::max)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::HertzContact;
+    use crate::geometry::{Defect, ParabolicFlat};
+    use crate::track::RationalReceptance;
+    use crate::wheel::LumpedWheel;
+
+    fn reference_simulator(max_steps: u64) -> Simulator {
+        let system = CoupledSystem::new(
+            LumpedWheel::two_mass(),
+            RationalReceptance::wu_thompson_2002().state_space(),
+            HertzContact::default(),
+            100e3,
+        )
+        .unwrap();
+        let options = SimulationOptions {
+            revolutions: Revolutions::Count(2),
+            record_history: false,
+            max_steps,
+            ..SimulationOptions::default()
+        };
+        Simulator::new(system, options).unwrap()
+    }
+
+    #[test]
+    fn a_raised_max_steps_lets_a_refused_run_through() {
+        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
+        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let speed = 80.0 / 3.6;
+        // Two revolutions of about 24 300 steps each.
+        let steps = reference_simulator(1)
+            .work(trajectory.circumference() / speed)
+            .steps();
+        assert!((40_000.0..60_000.0).contains(&steps), "{steps}");
+        let error = reference_simulator(30_000)
+            .run(&trajectory, speed)
+            .unwrap_err();
+        assert!(
+            matches!(
+                error,
+                Error::TooMuchWork {
+                    limit: 30_000,
+                    revolutions: 2,
+                    ..
+                }
+            ),
+            "{error}"
+        );
+        let response = reference_simulator(60_000).run(&trajectory, speed).unwrap();
+        assert_eq!(response.steps as f64, steps);
+    }
+}
