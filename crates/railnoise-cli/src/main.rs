@@ -222,7 +222,8 @@ fn is_internal(error: &railnoise::Error) -> bool {
         | E::TimeStepTooCoarseForBands { .. }
         | E::NameTooLong { .. }
         | E::TooManyEntries { .. }
-        | E::DuplicateLabel { .. } => false,
+        | E::DuplicateLabel { .. }
+        | E::TooMuchWork { .. } => false,
         // `root()` never returns `In`; a variant added to the library later is not known to be
         // the user's until it is listed here.
         _ => true,
