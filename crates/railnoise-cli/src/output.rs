@@ -82,6 +82,9 @@ impl Outputs {
 
     /// [`Outputs::write`], with the bytes of each file going through `sink`.
     pub fn write_with(self, directory: &Path, sink: &mut impl Sink) -> Result<Vec<PathBuf>> {
+        for (name, contents) in &self.files {
+            check_finite(name, contents)?;
+        }
         let exists = check_directory(directory)?;
         for (name, _) in &self.files {
             check_target(&directory.join(name))?;
@@ -228,11 +231,54 @@ fn roll_back(installed: &[&str], previous: &Path, directory: &Path) {
     }
 }
 
+/// Refuses a table holding a non-finite number: no output may, and one that would comes from
+/// inputs beyond what the model can represent (JSON writes such values as null already).
+fn check_finite(name: &str, contents: &[u8]) -> Result<()> {
+    if !name.ends_with(".csv") {
+        return Ok(());
+    }
+    let mut reader = csv::Reader::from_reader(contents);
+    let header = reader.headers().cloned().unwrap_or_default();
+    for (row, record) in reader.records().enumerate() {
+        let Ok(record) = record else { continue };
+        for (column, cell) in record.iter().enumerate() {
+            if cell.parse::<f64>().is_ok_and(|v| !v.is_finite()) {
+                return Err(InputError(format!(
+                    "{name}, row {}, column {}: {cell}; the inputs lead beyond the numbers the \
+                     model can represent (nothing was written): check the values that feed it",
+                    row + 1,
+                    header.get(column).unwrap_or("?")
+                ))
+                .into());
+            }
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use std::collections::BTreeMap;
 
     use super::*;
+
+    #[test]
+    fn a_table_with_an_infinite_number_is_refused_and_names_its_cell() {
+        let table = b"frequency_hz,fit_abs_m_per_n\n10,1e-9\n20,inf\n";
+        let err = check_finite("track_receptance.csv", table)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("track_receptance.csv, row 2, column fit_abs_m_per_n: inf"),
+            "{err}"
+        );
+        assert!(
+            check_finite("x.csv", b"a,b\n1,\n2,3e300\n").is_ok(),
+            "empty and huge are finite"
+        );
+        assert!(check_finite("x.csv", b"a\nNaN\n").is_err());
+        assert!(check_finite("x.svg", b"inf").is_ok());
+    }
 
     /// Every path under `root` with its contents (`None` for a directory).
     fn listing(root: &Path) -> BTreeMap<PathBuf, Option<Vec<u8>>> {

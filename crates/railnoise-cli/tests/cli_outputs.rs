@@ -116,3 +116,20 @@ fn a_grid_with_a_vanishing_step_is_too_many_points() {
     assert!(stderr.contains("too many points"), "{stderr}");
     assert!(!dir.path().join("out").exists());
 }
+
+#[test]
+fn a_table_that_would_hold_an_infinity_is_refused_and_nothing_is_written() {
+    // b₁ = 1e300 makes |H| overflow at high frequencies: 205 cells of the receptance table
+    // would read "inf".
+    let dir = tempfile::tempdir().unwrap();
+    let track = "[track]\nmodel = \"rational\"\nnumerator_si = [1e300, 1.0]\ndenominator_si = [1.0, 100.0]\n";
+    fs::write(dir.path().join("inf.toml"), track).unwrap();
+    let output = railnoise(&["track", "inf.toml"], dir.path());
+    assert_eq!(output.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("track_receptance.csv") && stderr.contains("column fit_abs_m_per_n: inf"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out").exists());
+}
