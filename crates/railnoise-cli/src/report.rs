@@ -149,13 +149,7 @@ pub fn time_history_csv(outcomes: &[CaseOutcome], rows: HistoryRows) -> Result<V
         let Some(h) = outcome.response.history.as_ref() else {
             continue;
         };
-        let peak = h
-            .contact_force
-            .iter()
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(b.1))
-            .map_or(0, |(i, _)| i);
-        for i in rows.indices(h.len(), peak) {
+        for i in rows.of_history(h) {
             writer.write_record([
                 outcome.case.label.clone(),
                 h.time[i].to_string(),

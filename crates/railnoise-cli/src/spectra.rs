@@ -7,12 +7,11 @@ use railnoise::study::{BandRow, CaseOutcome};
 
 /// A level for a table: empty for a band with no harmonic in it (−∞ dB).
 pub fn cell(level_db: f64) -> String {
-    optional(level_db.is_finite().then_some(level_db))
-}
-
-/// A value that may not exist: empty when it does not.
-pub fn optional(value: Option<f64>) -> String {
-    value.map_or(String::new(), |v| v.to_string())
+    if level_db.is_finite() {
+        level_db.to_string()
+    } else {
+        String::new()
+    }
 }
 
 /// `force_spectrum.csv`: every line (narrowband, rms, dB re 1 N) and every one-third-octave
@@ -47,20 +46,9 @@ pub fn equivalent_roughness_csv(outcomes: &[CaseOutcome]) -> Result<Vec<u8>> {
     for outcome in outcomes {
         for band in &outcome.spectra.bands {
             let mut row = vec![outcome.case.label.clone()];
-            row.extend(band_cells(&BandRow::of(band)));
+            row.extend(BandRow::of(band).cells());
             writer.write_record(&row)?;
         }
     }
     Ok(writer.into_inner()?)
-}
-
-/// The band columns of the tables: `band_hz,wavelength_m,force_db,req_db,x0_db`.
-pub fn band_cells(row: &BandRow) -> [String; 5] {
-    [
-        row.band_hz.to_string(),
-        row.wavelength_m.to_string(),
-        optional(row.force_db),
-        optional(row.req_db),
-        optional(row.x0_db),
-    ]
 }

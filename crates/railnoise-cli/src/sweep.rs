@@ -11,7 +11,6 @@ use crate::grid::parse_grid;
 use crate::load::{load, located};
 use crate::output::Outputs;
 use crate::say;
-use crate::spectra::band_cells;
 
 /// Runs the sweep and writes sweep.csv, sweep_bands.csv and sweep.svg to `out`.
 pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Path) -> Result<()> {
@@ -88,7 +87,7 @@ fn sweep_bands_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
                 point.speed_kmh.to_string(),
                 point.load_kn.to_string(),
             ];
-            cells.extend(band_cells(&BandRow::of(band)));
+            cells.extend(BandRow::of(band).cells());
             writer.write_record(&cells)?;
         }
     }

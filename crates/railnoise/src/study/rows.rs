@@ -3,12 +3,18 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::interaction::TimeHistory;
 use crate::roughness::RoughnessBand;
 use crate::study::SweepPoint;
 
 /// A level that exists only when finite (a band without a harmonic has −∞ dB).
 fn finite(value: f64) -> Option<f64> {
     value.is_finite().then_some(value)
+}
+
+/// A table cell: Rust's shortest round-trip form of the number, empty where none exists.
+fn cell(value: Option<f64>) -> String {
+    value.map_or(String::new(), |v| v.to_string())
 }
 
 /// One one-third-octave band of a revolution's spectra.
@@ -30,6 +36,17 @@ impl BandRow {
     /// The column names, in order.
     pub const COLUMNS: [&'static str; 5] =
         ["band_hz", "wavelength_m", "force_db", "req_db", "x0_db"];
+
+    /// The row as the tables write it, in the order of [`BandRow::COLUMNS`].
+    pub fn cells(&self) -> [String; 5] {
+        [
+            self.band_hz.to_string(),
+            self.wavelength_m.to_string(),
+            cell(self.force_db),
+            cell(self.req_db),
+            cell(self.x0_db),
+        ]
+    }
 
     /// The row of a band.
     pub fn of(band: &RoughnessBand) -> Self {
@@ -101,7 +118,6 @@ impl SweepRow {
     /// The row as `sweep.csv` writes it: numbers in Rust's shortest round-trip form, an empty
     /// cell where a value does not exist.
     pub fn cells(&self) -> [String; 15] {
-        let optional = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
         [
             self.defect.clone(),
             self.speed_kmh.to_string(),
@@ -113,11 +129,11 @@ impl SweepRow {
             self.time_out_of_contact_ms.to_string(),
             self.peak_time_ms.to_string(),
             self.impact_count.to_string(),
-            optional(self.first_loss_of_contact_ms),
+            cell(self.first_loss_of_contact_ms),
             self.time_step_us.to_string(),
-            optional(self.force_db_20_5000_hz),
-            optional(self.req_db_20_5000_hz),
-            optional(self.x0_db_20_5000_hz),
+            cell(self.force_db_20_5000_hz),
+            cell(self.req_db_20_5000_hz),
+            cell(self.x0_db_20_5000_hz),
         ]
     }
 
@@ -175,6 +191,17 @@ impl Default for HistoryRows {
 }
 
 impl HistoryRows {
+    /// The steps to keep of a time history, in increasing order (the peak-force step among them).
+    pub fn of_history(self, history: &TimeHistory) -> Vec<usize> {
+        let peak = history
+            .contact_force
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .map_or(0, |(i, _)| i);
+        self.indices(history.len(), peak)
+    }
+
     /// The indices to keep of a history of `len` steps whose peak force is at `peak_index`,
     /// in increasing order.
     pub fn indices(self, len: usize, peak_index: usize) -> Vec<usize> {
