@@ -41,13 +41,17 @@ fn read_scenario(path: &Path) -> Result<String> {
         .map_err(|e| InputError(format!("cannot read the scenario {}: {e}", path.display())).into())
 }
 
-/// Reads a file named by `file` in a `[[defect]]`, relative to the scenario's directory:
-/// regular files only, checked before opening, because opening a FIFO for reading blocks
-/// until a writer comes; at most [`MAX_NAMED_FILE_BYTES`].
-fn read_named(directory: &Path, name: &str) -> Result<String, String> {
+/// Reads a file a scenario names under `key` (a profile's `file`, a `modes_file`), relative to
+/// the scenario's directory: regular files only, checked before opening, because opening a
+/// FIFO for reading blocks until a writer comes; at most [`MAX_NAMED_FILE_BYTES`].
+pub fn read_named(directory: &Path, key: &str, name: &str) -> Result<String, String> {
     let full = directory.join(name);
-    let fail =
-        |reason: String| format!("cannot read {} (named by `file`): {reason}", full.display());
+    let fail = |reason: String| {
+        format!(
+            "cannot read {} (named by `{key}`): {reason}",
+            full.display()
+        )
+    };
     let metadata = fs::metadata(&full).map_err(|e| fail(e.to_string()))?;
     if !metadata.is_file() {
         return Err(fail(
@@ -108,7 +112,7 @@ pub fn load(path: Option<&Path>) -> Result<Loaded> {
         ),
     };
     let scenario = located(&source, Scenario::from_toml(&text))?;
-    let read_file = |name: &str| read_named(&directory, name);
+    let read_file = |name: &str| read_named(&directory, "file", name);
     let cases = located(&source, scenario.cases(&read_file))?;
     let warnings: Vec<String> = cases.iter().flat_map(|c| c.warnings.clone()).collect();
     warn(&warnings);

@@ -1,12 +1,11 @@
 //! `railnoise wheel`: the contact-point receptances of the wheel models, like Fig. 8.
 
-use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use railnoise::scenario::{ModalWheelSpec, WheelModelName};
 
-use crate::load::{load_scenario, located};
+use crate::load::{load_scenario, located, read_named};
 use crate::output::Outputs;
 use crate::say;
 use crate::wheel_receptance::{
@@ -38,10 +37,7 @@ pub fn wheel(scenario: Option<&Path>, out: &Path) -> Result<()> {
             PathBuf::new(),
         ),
     };
-    let read_file = |name: &str| -> Result<String, String> {
-        let full = directory.join(name);
-        fs::read_to_string(&full).map_err(|e| format!("cannot read {}: {e}", full.display()))
-    };
+    let read_file = |name: &str| read_named(&directory, "modes_file", name);
     let modal = located(&source, spec.modal_wheel(radius, &read_file, &mut |_| {}))?;
     let mut curves = paper_wheels();
     if let Some(chain) = chain {

@@ -1,6 +1,5 @@
 //! `railnoise wheel-modes`: the wheel's modes from its finite-element model (section 6.2).
 
-use std::fs;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
@@ -8,7 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
 use railnoise::wheel::{ModalWheel, ModeFamily};
 
-use crate::load::{load_scenario, located};
+use crate::load::{load_scenario, located, read_named};
 use crate::output::Outputs;
 use crate::say;
 use crate::wheel_receptance::{modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot};
@@ -34,10 +33,7 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
             PathBuf::new(),
         ),
     };
-    let read_file = |name: &str| -> Result<String, String> {
-        let full = directory.join(name);
-        fs::read_to_string(&full).map_err(|e| format!("cannot read {}: {e}", full.display()))
-    };
+    let read_file = |name: &str| read_named(&directory, "modes_file", name);
     let mesh = if spec.from_file() {
         None
     } else {

@@ -107,7 +107,12 @@ fn bad_physical_track_values_are_named() {
         ("fit_order = 1", "fit_order = 1: must be >= 2"),
         (
             "fit_order = 150",
-            "fit_order: a rational fit of order 150 needs at least 301",
+            "fit_order = 150: must be <= 16 (the most track states a run integrates)",
+        ),
+        // `track` refuses what `run` could not integrate (issue 9, class 5).
+        (
+            "fit_order = 17",
+            "fit_order = 17: must be <= 16 (the most track states a run integrates)",
         ),
         (
             "fit_order = 2",

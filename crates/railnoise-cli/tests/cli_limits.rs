@@ -64,6 +64,12 @@ fn allowed(scenario: &str, simulation: &str) -> String {
 /// Runs `args` on `scenario` (written as `s.toml`): a clean refusal naming `key` and
 /// `max_steps`, not a panic (101) nor an abort (134, or a signal), and nothing written.
 fn refused_as_too_much_work(scenario: &str, args: &[&str], key: &str) {
+    refused_saying(scenario, args, &[key, "max_steps", "RK4 steps"]);
+}
+
+/// Runs `args` on `scenario`: a clean refusal whose message holds every fragment, and
+/// nothing written.
+fn refused_saying(scenario: &str, args: &[&str], fragments: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("s.toml"), scenario).unwrap();
     let outcome = railnoise_within(args, dir.path());
@@ -72,7 +78,7 @@ fn refused_as_too_much_work(scenario: &str, args: &[&str], key: &str) {
         .code
         .unwrap_or_else(|| panic!("killed by a signal: {stderr}"));
     assert!(![0, 101, 134].contains(&code), "exit code {code}: {stderr}");
-    for fragment in [key, "max_steps", "RK4 steps"] {
+    for &fragment in fragments {
         assert!(
             stderr.contains(fragment),
             "expected {fragment:?} in: {stderr}"
@@ -95,17 +101,28 @@ fn a_crawling_speed_is_refused() {
     run_refused(&allowed(&scenario, ""), "speed_kmh");
 }
 
+/// Values a million times beyond their plausible range are refused at the input even with
+/// `allow_out_of_range`, naming the key, before any work is estimated.
+fn refused_beyond_hard_limits(scenario: &str, key: &str) {
+    let args = ["run", "s.toml", "--out", "out"];
+    refused_saying(
+        scenario,
+        &args,
+        &[key, "the widest that allow_out_of_range = true runs"],
+    );
+}
+
 #[test]
 fn a_speed_near_zero_is_refused() {
     let scenario = replaced("speed_kmh = 80.0", "speed_kmh = 1e-300");
-    run_refused(&allowed(&scenario, ""), "speed_kmh");
+    refused_beyond_hard_limits(&allowed(&scenario, ""), "speed_kmh = 1e-300 km/h");
 }
 
 #[test]
 fn a_vanishing_step_is_refused() {
-    run_refused(
+    refused_beyond_hard_limits(
         &allowed(REFERENCE, "time_step_us = 1e-300"),
-        "[simulation] time_step_us",
+        "[simulation]: time_step_us = 1e-300 µs",
     );
 }
 

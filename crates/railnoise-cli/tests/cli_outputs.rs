@@ -118,18 +118,22 @@ fn a_grid_with_a_vanishing_step_is_too_many_points() {
 }
 
 #[test]
-fn a_table_that_would_hold_an_infinity_is_refused_and_nothing_is_written() {
+fn coefficients_that_would_put_an_infinity_in_a_table_are_refused_at_the_input() {
     // b₁ = 1e300 makes |H| overflow at high frequencies: 205 cells of the receptance table
-    // would read "inf".
+    // would read "inf". The input is refused naming its keys, before anything is computed;
+    // even with allow_out_of_range, the overflow is refused. (The last guard, a table that
+    // holds a non-finite number, is tested in `output.rs`.)
     let dir = tempfile::tempdir().unwrap();
     let track = "[track]\nmodel = \"rational\"\nnumerator_si = [1e300, 1.0]\ndenominator_si = [1.0, 100.0]\n";
-    fs::write(dir.path().join("inf.toml"), track).unwrap();
-    let output = railnoise(&["track", "inf.toml"], dir.path());
-    assert_eq!(output.status.code(), Some(1));
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(
-        stderr.contains("track_receptance.csv") && stderr.contains("column fit_abs_m_per_n: inf"),
-        "{stderr}"
-    );
-    assert!(!dir.path().join("out").exists());
+    for (extra, expected) in [
+        ("", "numerator_si and denominator_si: the static receptance H(0) = b_N/a_N = 0.01 m/N is outside 1e-10–1e-6 m/N"),
+        ("[simulation]\nallow_out_of_range = true\n", "numerator_si and denominator_si: the largest |H(iω)| over 1 Hz–20 kHz = inf m/N: must be finite"),
+    ] {
+        fs::write(dir.path().join("inf.toml"), format!("{track}{extra}")).unwrap();
+        let output = railnoise(&["track", "inf.toml"], dir.path());
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(1), "{stderr}");
+        assert!(stderr.contains(&format!("in inf.toml: [track]: {expected}")), "{stderr}");
+        assert!(!dir.path().join("out").exists());
+    }
 }

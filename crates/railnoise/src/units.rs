@@ -91,6 +91,8 @@ impl Unit {
     pub const M4: Unit = Unit::new("m⁴", 1.0);
     /// Centimetre to the fourth.
     pub const CM4: Unit = Unit::new("cm⁴", 1e-8);
+    /// Metre per newton (receptance).
+    pub const M_PER_N: Unit = Unit::new("m/N", 1.0);
     /// A dimensionless number.
     pub const NONE: Unit = Unit::new("", 1.0);
 

@@ -25,14 +25,19 @@ pub fn scenarios() -> PathBuf {
 
 /// Runs a bad scenario: exit code 1, the message names what is wrong, and nothing is written.
 pub fn refused(scenario: &str, extra_files: &[(&str, &str)], expected: &[&str]) {
+    refused_by("run", scenario, extra_files, expected);
+}
+
+/// As [`refused`], for any command that takes a scenario and `--out`.
+pub fn refused_by(command: &str, scenario: &str, extra_files: &[(&str, &str)], expected: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("bad.toml"), scenario).unwrap();
     for (name, contents) in extra_files {
         std::fs::write(dir.path().join(name), contents).unwrap();
     }
-    let output = railnoise(&["run", "bad.toml", "--out", "out"], dir.path());
+    let output = railnoise(&[command, "bad.toml", "--out", "out"], dir.path());
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(1), "stderr: {stderr}");
+    assert_eq!(output.status.code(), Some(1), "{command}: stderr: {stderr}");
     for fragment in expected {
         assert!(
             stderr.contains(fragment),

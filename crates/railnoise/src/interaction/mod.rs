@@ -28,4 +28,4 @@ pub use simulate::{simulate, ImpactResponse, Revolutions, SimulationOptions, Sim
 pub use summary::{ContactLoss, Impact, ImpactSummary};
 pub use system::{CoupledSystem, MAX_TRACK_ORDER};
 pub use time_step::{automatic_time_step, stability_limit, StabilityLimit, STEP_PER_INVERSE_OMEGA};
-pub use work::{WorkEstimate, DEFAULT_MAX_STEPS, MAX_STEPS_CEILING};
+pub use work::{WorkEstimate, DEFAULT_MAX_STEPS, MAX_STEPS_CEILING, MIN_STEPS_PER_REVOLUTION};

@@ -24,13 +24,18 @@ pub const DEFAULT_MAX_STEPS: u64 = 20_000_000;
 /// honoured by a history anyway.
 pub const MAX_STEPS_CEILING: u64 = isize::MAX as u64 / 8;
 
+/// Fewest RK4 steps of a revolution, however fast the wheel: a revolution shorter than a few
+/// automatic steps (only at speeds far beyond any train's) still gets a history with a shape
+/// and a spectrum with lines, at a step shortened to fit.
+pub const MIN_STEPS_PER_REVOLUTION: f64 = 64.0;
+
 /// Bytes of history a recorded step holds: seven arrays of f64.
 const HISTORY_BYTES_PER_STEP: f64 = 7.0 * 8.0;
 
 /// The work of a run, counted in f64.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorkEstimate {
-    /// RK4 steps a revolution, ⌈T/h⌉ (at least 1).
+    /// RK4 steps a revolution, ⌈T/h⌉ (at least [`MIN_STEPS_PER_REVOLUTION`]).
     pub steps_per_revolution: f64,
     /// Revolutions integrated at most.
     pub revolutions: usize,
@@ -50,7 +55,7 @@ impl WorkEstimate {
         record_history: bool,
     ) -> Self {
         WorkEstimate {
-            steps_per_revolution: (period / step).ceil().max(1.0),
+            steps_per_revolution: (period / step).ceil().max(MIN_STEPS_PER_REVOLUTION),
             revolutions,
             states,
             record_history,

@@ -6,6 +6,7 @@
 
 mod contact;
 mod defect;
+mod locate;
 mod modal_wheel;
 mod ranges;
 mod simulation;
@@ -17,9 +18,9 @@ pub use contact::ContactSpec;
 pub use defect::{kebab, DefectKind, DefectSpec, ReadFile};
 pub use modal_wheel::{
     FiniteElementWheel, HubName, ModalWheelSpec, SectionName, DEFAULT_AXLE_MASS_KG,
-    DEFAULT_ELEMENT_SIZE_MM,
+    DEFAULT_ELEMENT_SIZE_MM, DEFAULT_MAX_ELEMENTS,
 };
-pub use ranges::{keyed, range_of, Checker, Domain, KeyRange, RANGES};
+pub use ranges::{keyed, range_of, Checker, Domain, KeyRange, HARD_LIMIT_FACTOR, RANGES};
 pub use simulation::{
     RevolutionsSpec, SimulationSpec, UntilPeriodic, DEFAULT_MAX_REVOLUTIONS,
     DEFAULT_PERIODIC_TOLERANCE,
@@ -137,8 +138,10 @@ impl Scenario {
     /// [`Error::TooManyEntries`] beyond [`MAX_DEFECTS`] or [`MAX_ALSO`]; [`Error::NameTooLong`]
     /// beyond [`MAX_NAME_CHARS`].
     pub fn from_toml(text: &str) -> Result<Self> {
-        let scenario: Self = toml::from_str(text)
-            .map_err(|e| Error::Scenario(e.to_string().trim_end().to_string()))?;
+        let scenario: Self = toml::from_str(text).map_err(|e| {
+            locate::blamed_key(text)
+                .unwrap_or_else(|| Error::Scenario(e.to_string().trim_end().to_string()))
+        })?;
         scenario.check_sizes()?;
         Ok(scenario)
     }

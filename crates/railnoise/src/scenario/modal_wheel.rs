@@ -3,16 +3,16 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{Allowed, Error, Result};
 use crate::scenario::ReadFile;
 use crate::scenario::{keyed, Checker};
-use crate::units::{GPA, MM};
+use crate::units::{count_error, Unit, GPA, MM};
 
 /// The table name in messages and in the range table.
 const TABLE: &str = "[modal_wheel]";
 use crate::wheel::fe::{
-    mesh, modal_analysis_with_progress, HubBoundary, Material, Mesh, ModalOptions, SectionPolygon,
-    WheelSection,
+    estimated_elements, mesh, modal_analysis_with_progress, HubBoundary, Material, Mesh,
+    ModalOptions, SectionPolygon, WheelSection, MAX_ELEMENTS,
 };
 use crate::wheel::{DampingRule, ModalWheel};
 
@@ -92,6 +92,10 @@ pub struct ModalWheelSpec {
     /// Target element size [mm]; default 10.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub element_size_mm: Option<f64>,
+    /// Most elements of the mesh, a bound on the work of the solve; default
+    /// [`DEFAULT_MAX_ELEMENTS`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_elements: Option<usize>,
     /// Keep modes below this [Hz]; default 6000 (section 6.2).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frequency_limit_hz: Option<f64>,
@@ -128,6 +132,11 @@ pub struct ModalWheelSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub density_kg_per_m3: Option<f64>,
 }
+
+/// Default most elements of a finite-element wheel mesh: about 30 s of solving for orders
+/// 0 … 10 (measured with `railnoise wheel-modes`: the preset at 3 mm, about 4 500 elements,
+/// 29 s; at the default 10 mm, about 410, 1 s).
+pub const DEFAULT_MAX_ELEMENTS: usize = 5_000;
 
 /// The finite-element model a `[modal_wheel]` table describes.
 #[derive(Debug, Clone, PartialEq)]
@@ -196,6 +205,7 @@ impl ModalWheelSpec {
         }
         let outline = self.outline(radius)?;
         let size = self.element_size_mm.unwrap_or(DEFAULT_ELEMENT_SIZE_MM);
+        self.check_work(&outline, size * MM)?;
         let mesh = mesh(&outline, size * MM)?;
         let material = self.material()?;
         let options = self.options()?;
@@ -247,6 +257,33 @@ impl ModalWheelSpec {
             modal_analysis_with_progress(&model.mesh, &model.material, &model.options, progress)?;
         wheel.axle_mass = self.axle_mass()?;
         Ok(wheel)
+    }
+
+    /// Refuses a mesh of more than `max_elements` before it is made: the solve's time grows
+    /// faster than its element count.
+    fn check_work(&self, outline: &SectionPolygon, element_size: f64) -> Result<()> {
+        let limit = self.max_elements.unwrap_or(DEFAULT_MAX_ELEMENTS);
+        if limit == 0 || limit > MAX_ELEMENTS {
+            return Err(count_error(
+                "max_elements",
+                limit,
+                format!("1 to {MAX_ELEMENTS}"),
+            ));
+        }
+        let estimate = estimated_elements(outline, element_size);
+        if estimate <= limit as f64 {
+            return Ok(());
+        }
+        Err(Error::OutOfRange {
+            parameter: "element_size".to_string(),
+            value: element_size,
+            unit: Unit::M,
+            allowed: Allowed::Text(format!(
+                "large enough for at most max_elements = {limit} elements (this section would \
+                 have about {estimate:.0}; {DEFAULT_MAX_ELEMENTS} take some 30 s to solve); \
+                 raise [modal_wheel] max_elements to run it"
+            )),
+        })
     }
 
     /// The rigid unsprung mass added to the receptance [kg].

@@ -38,6 +38,33 @@ fn bad_values_name_their_table() {
     );
 }
 
+#[test]
+fn type_errors_in_tagged_tables_name_the_key() {
+    let cases = [
+        (
+            "[track]\nmodel = \"table-1\"\nbeam = 3\n",
+            "[track]: beam = 3: ",
+        ),
+        (
+            "[wheel]\nmodel = \"chain\"\nradius_m = 0.46\nmasses_kg = 600.0\n",
+            "[wheel]: masses_kg = 600.0: invalid type",
+        ),
+        (
+            "[[defect]]\nkind = \"rail-dip\"\ndepth_mm = \"x\"\n",
+            "[[defect]] 1: depth_mm = \"x\": invalid type",
+        ),
+    ];
+    for (text, expected) in cases {
+        let err = Scenario::from_toml(text).unwrap_err().to_string();
+        assert!(err.starts_with(expected), "{text}: {err}");
+    }
+    // Errors the parser places itself keep its line and column.
+    let err = Scenario::from_toml("speed_kmh = \"fast\"\n")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("line 1, column 13"), "{err}");
+}
+
 fn reference_with(from: &str, to: &str) -> Scenario {
     assert!(REFERENCE_SCENARIO.contains(from), "{from}");
     Scenario::from_toml(&REFERENCE_SCENARIO.replace(from, to)).unwrap()

@@ -7,12 +7,14 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::interaction::MAX_TRACK_ORDER;
+use crate::scenario::ranges::{key, Domain, KeyRange};
 use crate::scenario::{keyed, Checker};
 use crate::track::{
     fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, Foundation, RationalFit,
     RationalReceptance, TrackParameters, TrackStateSpace,
 };
-use crate::units::count_error;
+use crate::units::{count_error, Unit};
 
 /// The table name in messages and in the range table.
 const TABLE: &str = "[track]";
@@ -254,7 +256,11 @@ impl TrackSpec {
     /// The first value outside its domain or, unless allowed, its plausible range.
     pub fn check(&self, checker: &mut Checker) -> Result<()> {
         match self {
-            TrackSpec::WuThompson2002 {} | TrackSpec::Rational { .. } => return Ok(()),
+            TrackSpec::WuThompson2002 {} => return Ok(()),
+            TrackSpec::Rational {
+                numerator_si,
+                denominator_si,
+            } => return check_rational(numerator_si, denominator_si, checker),
             TrackSpec::Table1(t) => t.check(checker)?,
             TrackSpec::Continuous(t) => t.check(checker)?,
         }
@@ -471,6 +477,51 @@ impl ContinuousTrack {
     }
 }
 
+/// Plausible static receptance H(0) of a rail [m/N]: a static stiffness of 1 MN/m to 10 GN/m
+/// (ballasted and slab tracks have 20–500 MN/m).
+const STATIC_RECEPTANCE: KeyRange = key(
+    TABLE,
+    "numerator_si and denominator_si: the static receptance H(0) = b_N/a_N",
+    None,
+    Unit::M_PER_N,
+    Domain::Positive,
+    [1e-10, 1e-6],
+);
+
+/// Plausible largest |H(iω)| over 1 Hz–20 kHz [m/N]: a resonance may be some hundred times
+/// the static receptance, no more for a damped track.
+const PEAK_RECEPTANCE: KeyRange = key(
+    TABLE,
+    "numerator_si and denominator_si: the largest |H(iω)| over 1 Hz–20 kHz",
+    None,
+    Unit::M_PER_N,
+    Domain::Positive,
+    [1e-10, 1e-5],
+);
+
+/// Checks a user's eq. (7) coefficients by what they mean: the receptance they give, so that a
+/// mistyped coefficient (1e300) is refused here, naming the keys, not found as `inf` in an
+/// output. Coefficients that do not make a receptance at all are left to
+/// [`TrackSpec::track_model`], which says why.
+fn check_rational(numerator: &[f64], denominator: &[f64], checker: &mut Checker) -> Result<()> {
+    let Ok(receptance) = RationalReceptance::new(numerator.to_vec(), denominator.to_vec()) else {
+        return Ok(());
+    };
+    checker.derived(
+        &STATIC_RECEPTANCE,
+        STATIC_RECEPTANCE.key,
+        receptance.static_receptance(),
+    )?;
+    let peak = (0..=430)
+        .map(|i| 2.0 * std::f64::consts::PI * 10f64.powf(i as f64 / 100.0))
+        .map(|omega| receptance.receptance(omega).norm())
+        .fold(
+            0.0,
+            |a: f64, b| if b.is_nan() { f64::NAN } else { a.max(b) },
+        );
+    checker.derived(&PEAK_RECEPTANCE, PEAK_RECEPTANCE.key, peak)
+}
+
 /// Fits eq. (7) to the physical track's exact receptance.
 fn fitted(physical: TrackParameters, keys: FitKeys) -> Result<PreparedTrack> {
     let [low_hz, high_hz] = keys.band_hz.unwrap_or(DEFAULT_FIT_BAND_HZ);
@@ -490,6 +541,15 @@ fn fitted(physical: TrackParameters, keys: FitKeys) -> Result<PreparedTrack> {
             "fit_order",
             options.order,
             ">= 2 (eq. 7 needs at least one resonance)",
+        ));
+    }
+    if options.order > MAX_TRACK_ORDER {
+        // Checked here rather than when the run builds its state space, so that `track`
+        // refuses what `run` could not integrate.
+        return Err(count_error(
+            "fit_order",
+            options.order,
+            format!("<= {MAX_TRACK_ORDER} (the most track states a run integrates)"),
         ));
     }
     let fit = fit_track(&physical, &band, &options).map_err(|e| match e {

@@ -12,5 +12,8 @@ mod modal;
 mod model;
 
 pub use lumped::{LumpedWheel, MAX_MASSES};
-pub use modal::{ContactDirection, ContactShape, DampingRule, ModalWheel, ModeFamily, WheelMode};
+pub use modal::{
+    ContactDirection, ContactShape, DampingRule, ModalWheel, ModeFamily, WheelMode, MAX_MODE_SHAPE,
+    MAX_NATURAL_FREQUENCY_HZ,
+};
 pub use model::WheelModel;

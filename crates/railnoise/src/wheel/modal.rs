@@ -127,6 +127,15 @@ impl DampingRule {
     }
 }
 
+/// Largest magnitude of a mass-normalised mode shape value [1/√kg] a modes file may hold:
+/// φ = 1/√m for a modal mass m, so 1e3 is a mode of 1 mg. A wheel's modes have modal masses of
+/// kilograms (|φ| below about 1); the bound lets any real part through and keeps φ² and the
+/// receptances finite.
+pub const MAX_MODE_SHAPE: f64 = 1e3;
+
+/// Highest natural frequency a modes file may hold [Hz]: a hundred times the highest band.
+pub const MAX_NATURAL_FREQUENCY_HZ: f64 = 1e6;
+
 /// A wheel as a set of modes, from [`crate::wheel::fe::modal_analysis`] or from any FE
 /// package through [`ModalWheel::from_json`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -223,9 +232,10 @@ impl ModalWheel {
     /// [`Error::ModalData`] saying which mode and field is wrong.
     pub fn validate(&self) -> Result<()> {
         let bad = |message: String| Err(Error::ModalData { message });
-        if !(self.axle_mass.is_finite() && self.axle_mass >= 0.0) {
+        // A positive axle mass adds −1/(m ω²): below a gram it would swamp every mode.
+        if !(self.axle_mass == 0.0 || (1e-3..=1e6).contains(&self.axle_mass)) {
             return bad(format!(
-                "axle_mass_kg = {} must be finite and >= 0",
+                "axle_mass_kg = {} must be 0 (no axle) or 0.001 to 1e6 kg",
                 self.axle_mass
             ));
         }
@@ -249,11 +259,23 @@ impl ModalWheel {
                     mode.loss_factor
                 ));
             }
-            if ![s.radial, s.axial, s.circumferential]
-                .iter()
-                .all(|x| x.is_finite())
+            if mode.natural_frequency > MAX_NATURAL_FREQUENCY_HZ {
+                return bad(format!(
+                    "mode {i}: natural_frequency_hz = {} is above {MAX_NATURAL_FREQUENCY_HZ:e} \
+                     Hz, far beyond any band the model uses",
+                    crate::units::Unit::NONE.number(mode.natural_frequency)
+                ));
+            }
+            if let Some(x) = [s.radial, s.axial, s.circumferential]
+                .into_iter()
+                .chain(mode.surface_shape.iter().flatten().copied())
+                .find(|x| x.is_nan() || x.abs() > MAX_MODE_SHAPE)
             {
-                return bad(format!("mode {i}: contact_shape must be finite"));
+                return bad(format!(
+                    "mode {i}: a shape value of {} 1/√kg is not a mass-normalised mode of a \
+                     wheel (at most {MAX_MODE_SHAPE} in magnitude, a modal mass of 1 mg)",
+                    crate::units::Unit::NONE.number(x)
+                ));
             }
             if !mode.surface_shape.is_empty()
                 && mode.surface_shape.len() != self.surface_nodes.len()

@@ -40,7 +40,8 @@ pub struct KeyRange {
     pub high: f64,
 }
 
-const fn key(
+/// A [`KeyRange`] (for [`Checker::derived`] and the table).
+pub const fn key(
     table: &'static str,
     key: &'static str,
     parameter: Option<&'static str>,
@@ -107,6 +108,26 @@ impl Checker {
             Some(i) => format!("{key}[{i}]"),
             None => key.to_string(),
         };
+        self.check_range(range, name, value, true)
+    }
+
+    /// Checks a quantity the model derives from keys (`what` names it and the keys), such as
+    /// the static receptance of a rational track, against a plausible range, as a key.
+    ///
+    /// # Errors
+    /// As for [`Checker::check`].
+    pub fn derived(&mut self, range: &KeyRange, what: &str, value: f64) -> Result<()> {
+        self.check_range(range, what.to_string(), value, false)
+    }
+
+    /// `hints`: whether to suggest the value read in a neighbouring unit (for keys as typed).
+    fn check_range(
+        &mut self,
+        range: &KeyRange,
+        name: String,
+        value: f64,
+        hints: bool,
+    ) -> Result<()> {
         let valid = match range.domain {
             Domain::Positive => value.is_finite() && value > 0.0,
             Domain::NonNegative => value.is_finite() && value >= 0.0,
@@ -128,31 +149,48 @@ impl Checker {
         if (range.low..=range.high).contains(&value) {
             return Ok(());
         }
-        let error = Error::Implausible {
-            key: name,
-            value,
-            unit: range.unit,
-            low: range.low,
-            high: range.high,
-            hint: unit_slip(range, value),
-        };
-        if self.allow_out_of_range {
-            let place = if table.is_empty() {
-                String::new()
-            } else {
-                format!("{table} ")
-            };
-            self.warnings.push(format!(
-                "{place}{key} = {} is outside its plausible range {}–{}; running it as asked \
-                 (allow_out_of_range = true)",
-                range.unit.show_value(value),
-                range.unit.number(range.low),
-                range.unit.show_value(range.high)
-            ));
-            Ok(())
-        } else {
-            Err(error)
+        if !self.allow_out_of_range {
+            return Err(Error::Implausible {
+                key: name,
+                value,
+                unit: range.unit,
+                low: range.low,
+                high: range.high,
+                hint: unit_slip(range, value).filter(|_| hints),
+            });
         }
+        let hard = hard_limits(range);
+        if !hard.contains(&value) {
+            // Even when allowed, a value beyond these bounds is not a study but a slip: the
+            // model's numbers (steps, stiffnesses, SI conversions) stop being representable.
+            return Err(Error::OutOfRange {
+                parameter: name,
+                value,
+                unit: range.unit,
+                allowed: Allowed::Text(format!(
+                    "{} to {}, the widest that allow_out_of_range = true runs ({}× the \
+                     plausible range {} to {})",
+                    range.unit.show_value(*hard.start()),
+                    range.unit.show_value(*hard.end()),
+                    range.unit.number(HARD_LIMIT_FACTOR),
+                    range.unit.number(range.low),
+                    range.unit.show_value(range.high),
+                )),
+            });
+        }
+        let place = if range.table.is_empty() {
+            String::new()
+        } else {
+            format!("{} ", range.table)
+        };
+        self.warnings.push(format!(
+            "{place}{name} = {} is outside its plausible range {}–{}; running it as asked \
+             (allow_out_of_range = true)",
+            range.unit.show_value(value),
+            range.unit.number(range.low),
+            range.unit.show_value(range.high)
+        ));
+        Ok(())
     }
 
     /// Checks an optional value.
@@ -173,6 +211,21 @@ impl Checker {
             .enumerate()
             .try_for_each(|(i, &v)| self.check(table, key, Some(i), v))
     }
+}
+
+/// How far beyond its plausible range `allow_out_of_range = true` lets a key go, as a factor.
+pub const HARD_LIMIT_FACTOR: f64 = 1e6;
+
+/// The values `allow_out_of_range = true` runs: the plausible range widened by
+/// [`HARD_LIMIT_FACTOR`] each way (on a ratio scale for positive keys).
+fn hard_limits(range: &KeyRange) -> std::ops::RangeInclusive<f64> {
+    let span = range.low.abs().max(range.high.abs()) * HARD_LIMIT_FACTOR;
+    let low = match range.domain {
+        Domain::Positive if range.low > 0.0 => range.low / HARD_LIMIT_FACTOR,
+        Domain::Positive | Domain::NonNegative => 0.0,
+        Domain::Finite => -span,
+    };
+    low..=span
 }
 
 /// The value read in a neighbouring unit, when that lands in the plausible range.

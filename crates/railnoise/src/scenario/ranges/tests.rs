@@ -76,6 +76,32 @@ fn allowed_values_pass_with_a_note() {
 }
 
 #[test]
+fn allowed_values_stop_a_million_times_beyond_their_range() {
+    let mut checker = Checker {
+        allow_out_of_range: true,
+        ..Checker::default()
+    };
+    // radius_m is plausible over 0.2–0.8 m: allowed from 2e-7 m to 8e5 m.
+    for inside in [2.1e-7, 7.9e5] {
+        checker.check("[wheel]", "radius_m", None, inside).unwrap();
+    }
+    for beyond in [1.9e-7, 8.1e5, 1e308] {
+        let err = checker
+            .check("[wheel]", "radius_m", None, beyond)
+            .unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("the widest that allow_out_of_range = true runs"),
+            "{err}"
+        );
+    }
+    // A key that may be negative widens both ways from its largest magnitude.
+    let web = range_of("[modal_wheel]", "web_offset_mm");
+    let span = web.low.abs().max(web.high.abs()) * HARD_LIMIT_FACTOR;
+    assert_eq!(hard_limits(web), -span..=span);
+}
+
+#[test]
 fn library_parameters_become_keys_in_their_unit() {
     let err = crate::units::require_positive("depth", -0.002, Unit::M).unwrap_err();
     let mapped = keyed("[[defect]]", err);

@@ -39,13 +39,24 @@ impl Default for ModalOptions {
     }
 }
 
+/// Highest circumferential order a modal analysis computes. A 920 mm wheel has no mode below
+/// 6 kHz beyond n ≈ 12; the bound keeps a mistyped order from running for days.
+pub const MAX_ORDER: u32 = 100;
+
 impl ModalOptions {
-    /// Checks the limit, the hub mass and the damping.
+    /// Checks the limit, the highest order, the hub mass and the damping.
     ///
     /// # Errors
     /// [`Error::OutOfRange`] naming the field.
     pub fn validate(&self) -> Result<()> {
         require_positive("frequency_limit", self.frequency_limit, Unit::HZ)?;
+        if self.max_order > MAX_ORDER {
+            return Err(crate::units::count_error(
+                "max_order",
+                self.max_order as usize,
+                format!("<= {MAX_ORDER}"),
+            ));
+        }
         self.hub.validate()?;
         self.damping.validate()
     }

@@ -20,7 +20,14 @@ use crate::wheel::fe::splitmix::SplitMix;
 use crate::wheel::fe::triangulation::Triangulation;
 
 /// More elements than this signals an element size far too small for the section.
-const MAX_ELEMENTS: f64 = 200_000.0;
+pub const MAX_ELEMENTS: usize = 200_000;
+
+/// About how many elements [`mesh`] makes of `section` at `element_size` [m]: three
+/// quadrilaterals per lattice triangle of area (√3/4) (2 · element_size)².
+pub fn estimated_elements(section: &SectionPolygon, element_size: f64) -> f64 {
+    let spacing = 2.0 * element_size;
+    3.0 * section.area() / (3f64.sqrt() / 4.0 * spacing * spacing)
+}
 
 /// Meshes `section` with quadrilaterals whose edges are about `element_size` [m] long.
 ///
@@ -31,10 +38,8 @@ const MAX_ELEMENTS: f64 = 200_000.0;
 pub fn mesh(section: &SectionPolygon, element_size: f64) -> Result<Mesh> {
     section.validate()?;
     require_positive("element_size", element_size, Unit::M)?;
-    let spacing = 2.0 * element_size;
-    // Three quadrilaterals per lattice triangle of area (√3/4) spacing².
-    let estimate = 3.0 * section.area() / (3f64.sqrt() / 4.0 * spacing * spacing);
-    if estimate > MAX_ELEMENTS {
+    let estimate = estimated_elements(section, element_size);
+    if estimate > MAX_ELEMENTS as f64 {
         return Err(Error::OutOfRange {
             parameter: "element_size".to_string(),
             value: element_size,
@@ -45,20 +50,79 @@ pub fn mesh(section: &SectionPolygon, element_size: f64) -> Result<Mesh> {
             )),
         });
     }
-    let (outline, contact) = section.anticlockwise_with_contact();
-    let scale = section.size();
+    let (_, contact) = section.anticlockwise_with_contact();
+    let triangulation = triangulated(section, element_size)?;
+    check_slivers(&triangulation, element_size)?;
+    let (nodes, quads) = split_into_quadrilaterals(&triangulation);
+    let mesh = nine_node_mesh(nodes, &quads, contact, section.size());
+    mesh.validate()?;
+    Ok(mesh)
+}
+
+/// The Delaunay triangulation of the section: its outline split into segments of twice the
+/// element size, and a lattice of that spacing inside.
+fn triangulated(section: &SectionPolygon, element_size: f64) -> Result<Triangulation> {
+    let spacing = 2.0 * element_size;
+    let (outline, _) = section.anticlockwise_with_contact();
     let mut triangulation =
-        Triangulation::of_polygon(&outline, scale).ok_or_else(|| Error::DegenerateSection {
-            reason: "the outline could not be triangulated (is it a simple polygon?)".to_string(),
+        Triangulation::of_polygon(&outline, section.size()).ok_or_else(|| {
+            Error::DegenerateSection {
+                reason: "the outline could not be triangulated (is it a simple polygon?)"
+                    .to_string(),
+            }
         })?;
     subdivide_outline(&mut triangulation, &outline, spacing);
     for p in lattice(&outline, spacing) {
         triangulation.insert_interior(p);
     }
-    let (nodes, quads) = split_into_quadrilaterals(&triangulation);
-    let mesh = nine_node_mesh(nodes, &quads, contact, scale);
-    mesh.validate()?;
-    Ok(mesh)
+    Ok(triangulation)
+}
+
+/// Largest aspect ratio (longest edge over the height onto it) of a triangle of the mesh.
+/// An equilateral triangle has 1.15; the meshes of the wheel sections at 1–50 mm stay below
+/// about 9 (the lattice keeps half a spacing from the outline). A triangle far beyond is a part
+/// of the outline thinner than the elements can follow: its quadrilaterals would be slivers
+/// whose stiffness has no meaning (a 2 µm web meshed at 10 mm gives 0 Hz modes).
+pub const MAX_ASPECT_RATIO: f64 = 30.0;
+
+/// The worst triangle's aspect ratio and centroid.
+fn worst_triangle(t: &Triangulation) -> (f64, [f64; 2]) {
+    let mut worst = (0.0, [0.0, 0.0]);
+    for &[a, b, c] in &t.triangles {
+        let (p, q, r) = (t.points[a], t.points[b], t.points[c]);
+        let longest = [(p, q), (q, r), (r, p)]
+            .iter()
+            .map(|(u, v)| (u[0] - v[0]).hypot(u[1] - v[1]))
+            .fold(0.0, f64::max);
+        let doubled_area = ((q[0] - p[0]) * (r[1] - p[1]) - (r[0] - p[0]) * (q[1] - p[1])).abs();
+        let aspect = longest * longest / doubled_area;
+        if aspect.is_nan() || aspect > worst.0 {
+            let centroid = [(p[0] + q[0] + r[0]) / 3.0, (p[1] + q[1] + r[1]) / 3.0];
+            worst = (aspect, centroid);
+        }
+    }
+    worst
+}
+
+/// Refuses a triangulation with a sliver: the outline is locally thinner than the elements.
+fn check_slivers(t: &Triangulation, element_size: f64) -> Result<()> {
+    let (aspect, at) = worst_triangle(t);
+    if aspect <= MAX_ASPECT_RATIO {
+        return Ok(());
+    }
+    Err(Error::OutOfRange {
+        parameter: "element_size".to_string(),
+        value: element_size,
+        unit: Unit::M,
+        allowed: Allowed::Text(format!(
+            "small enough to follow the outline: near (r, z) = ({:.1}, {:.1}) mm the section is \
+             about {} times thinner than the elements (at most {MAX_ASPECT_RATIO} allowed); use a \
+             smaller element size or a thicker outline",
+            at[0] * 1e3,
+            at[1] * 1e3,
+            crate::units::significant(aspect, 2),
+        )),
+    })
 }
 
 /// Splits every outline edge into equal segments no longer than `spacing`.
@@ -260,6 +324,31 @@ mod tests {
             (0.3e-4..2.0e-4).contains(&area_per_element),
             "{area_per_element}"
         );
+    }
+
+    #[test]
+    fn sections_keep_well_shaped_elements() {
+        let section = WheelSection::uic_920_freight().outline().unwrap();
+        for size in [0.001, 0.003, 0.01, 0.02, 0.05] {
+            let (aspect, _) = worst_triangle(&triangulated(&section, size).unwrap());
+            println!("element size {size} m: worst aspect ratio {aspect:.2}");
+            assert!(aspect < MAX_ASPECT_RATIO / 3.0, "{size} m: {aspect}");
+        }
+    }
+
+    #[test]
+    fn an_outline_thinner_than_its_elements_is_refused() {
+        let web = |thickness: f64| {
+            let vertices = vec![[0.1, 0.0], [0.46, 0.0], [0.46, thickness], [0.1, thickness]];
+            SectionPolygon {
+                vertices,
+                contact_point: [0.46, thickness / 2.0],
+            }
+        };
+        let error = mesh(&web(2e-6), 0.01).unwrap_err().to_string();
+        assert!(error.contains("thinner than the elements"), "{error}");
+        // The same web 20 mm thick meshes.
+        assert!(mesh(&web(0.02), 0.01).is_ok());
     }
 
     #[test]

@@ -34,11 +34,11 @@ pub mod section;
 mod splitmix;
 mod triangulation;
 
-pub use analysis::{modal_analysis, modal_analysis_with_progress, ModalOptions};
+pub use analysis::{modal_analysis, modal_analysis_with_progress, ModalOptions, MAX_ORDER};
 pub use assembly::{assemble, dof, SectionMatrices};
 pub use hub::HubBoundary;
 pub use material::Material;
 pub use mesh::Mesh;
-pub use mesher::mesh;
+pub use mesher::{estimated_elements, mesh, MAX_ASPECT_RATIO, MAX_ELEMENTS};
 pub use polygon::SectionPolygon;
 pub use section::WheelSection;
