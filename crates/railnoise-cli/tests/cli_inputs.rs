@@ -191,3 +191,19 @@ fn finite_element_work_is_bounded_before_the_solve() {
     ));
     refused_by("wheel-modes", &huge, &[], &["max_elements = 5000"]);
 }
+
+#[test]
+fn a_new_flat_too_short_to_have_a_spectrum_is_refused() {
+    // 3 µm long: 2.4e-12 m deep; its geometric spectrum underflowed, so every x0_db cell was
+    // empty beside force levels of numerical noise.
+    let scenario = allowed(
+        &replaced("kind = \"rounded-flat\"", "kind = \"new-flat\"")
+            .replace("depth_mm = 2.0\n", "")
+            .replace("length_mm = 121.0", "length_mm = 0.003"),
+    );
+    refused(
+        &scenario,
+        &[],
+        &["[[defect]] 1 (new-flat): the depth l²/8r implied by length_mm = 0.003 = 2.44565217391e-9 mm: must be 5e-8 mm"],
+    );
+}

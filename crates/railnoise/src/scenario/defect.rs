@@ -7,7 +7,7 @@ use crate::geometry::{
     ChordFlat, Defect, MeasuredProfile, NewFlatForm, ParabolicFlat, PlacedDefect, RailDip, Surface,
     WheelTrajectory,
 };
-use crate::scenario::{keyed, Checker};
+use crate::scenario::{keyed, range_of, Checker};
 use crate::units::MM;
 
 /// The table name in messages and in the range table.
@@ -169,7 +169,15 @@ impl DefectSpec {
     /// # Errors
     /// The first value outside its domain or, unless allowed, its plausible range, with the
     /// `[[defect.also]]` entry it is in.
-    pub fn check(&self, checker: &mut Checker) -> Result<()> {
+    pub fn check(&self, checker: &mut Checker, radius: f64) -> Result<()> {
+        if let DefectSpec::NewFlat {
+            depth_mm,
+            length_mm,
+            ..
+        } = self
+        {
+            check_implied(*depth_mm, *length_mm, radius, checker)?;
+        }
         let (depth, length) = match self {
             DefectSpec::NewFlat {
                 depth_mm,
@@ -193,7 +201,7 @@ impl DefectSpec {
         checker.optional(TABLE, "position_mm", self.position_mm())?;
         for (i, other) in self.also().iter().enumerate() {
             other
-                .check(checker)
+                .check(checker, radius)
                 .map_err(|e| e.within(also_context(i, other)))?;
         }
         Ok(())
@@ -333,6 +341,30 @@ fn new_flat(
             })?;
             Ok(Defect::NewFlatExact(ChordFlat::new(depth, radius)?))
         }
+    }
+}
+
+/// A new flat given by one dimension implies the other (d = l²/8r): that one must stay
+/// representable too (a 3 µm flat is 2.4e-12 m deep, below any number its spectrum can hold).
+fn check_implied(
+    depth_mm: Option<f64>,
+    length_mm: Option<f64>,
+    radius: f64,
+    checker: &mut Checker,
+) -> Result<()> {
+    let radius_mm = radius / MM;
+    match (depth_mm, length_mm) {
+        (None, Some(l)) => checker.implied(
+            range_of(TABLE, "depth_mm"),
+            &format!("the depth l²/8r implied by length_mm = {l}"),
+            crate::geometry::new_flat_depth(l, radius_mm),
+        ),
+        (Some(d), None) => checker.implied(
+            range_of(TABLE, "length_mm"),
+            &format!("the length √(8rd) implied by depth_mm = {d}"),
+            crate::geometry::new_flat_length(d, radius_mm),
+        ),
+        _ => Ok(()),
     }
 }
 

@@ -206,7 +206,7 @@ impl Scenario {
             .check(&mut checker)
             .map_err(|e| e.within("[spectra]"))?;
         for (i, spec) in self.defect.iter().enumerate() {
-            spec.check(&mut checker)
+            spec.check(&mut checker, self.wheel_radius_or_default())
                 .map_err(|e| e.within(defect_context(i, spec)))?;
         }
         Ok(checker.warnings)

@@ -120,6 +120,20 @@ impl Checker {
         self.check_range(range, what.to_string(), value, false)
     }
 
+    /// Checks a value implied by another key (the depth of a new flat given by its length)
+    /// against the domain and the hard limits of `range` only: a value the user did not write
+    /// is not held to the plausible range, but it must stay representable.
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] outside the domain or beyond the hard limits.
+    pub fn implied(&mut self, range: &KeyRange, what: &str, value: f64) -> Result<()> {
+        let mut strict = Checker {
+            allow_out_of_range: true,
+            warnings: Vec::new(),
+        };
+        strict.check_range(range, what.to_string(), value, false)
+    }
+
     /// `hints`: whether to suggest the value read in a neighbouring unit (for keys as typed).
     fn check_range(
         &mut self,
