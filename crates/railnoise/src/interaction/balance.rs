@@ -13,30 +13,40 @@ use faer::Mat;
 /// Radix of the scaling factors: powers of two scale without rounding.
 const RADIX: f64 = 2.0;
 
+/// Bounds of a scaling factor, as LAPACK's `sfmin`/`sfmax`: with entries near the ends of the
+/// floating-point range, scaling would otherwise overflow an entry or never settle.
+const LARGEST_SCALE: f64 = 1e100;
+
+/// Most sweeps over the rows: a handful suffices for any matrix of the model; this bounds the
+/// work for one that keeps trading scale between two rows.
+const MAX_SWEEPS: usize = 100;
+
 /// Balances a square matrix in place and returns the diagonal d of D, B = D⁻¹ A D.
 pub(crate) fn balance(matrix: &mut Mat<f64>) -> Vec<f64> {
     let n = matrix.nrows();
     let mut scale = vec![1.0; n];
     let mut converged = false;
-    while !converged {
+    let mut sweeps = 0;
+    while !converged && sweeps < MAX_SWEEPS {
         converged = true;
+        sweeps += 1;
         for i in 0..n {
             let (mut column, mut row) = (0.0, 0.0);
             for j in (0..n).filter(|&j| j != i) {
                 column += matrix[(j, i)].abs();
                 row += matrix[(i, j)].abs();
             }
-            if column == 0.0 || row == 0.0 {
+            if column == 0.0 || row == 0.0 || !(column + row).is_finite() {
                 continue;
             }
             let total = column + row;
             let mut factor = 1.0;
-            while column < row / RADIX {
+            while column < row / RADIX && scale[i] * factor < LARGEST_SCALE {
                 column *= RADIX;
                 row /= RADIX;
                 factor *= RADIX;
             }
-            while column >= row * RADIX {
+            while column >= row * RADIX && scale[i] * factor > 1.0 / LARGEST_SCALE {
                 column /= RADIX;
                 row *= RADIX;
                 factor /= RADIX;
