@@ -21,7 +21,7 @@ pub use modal_wheel::{
 };
 pub use ranges::{keyed, range_of, Checker, Domain, KeyRange, RANGES};
 pub use simulation::{
-    RevolutionsSpec, SimulationSpec, UntilPeriodic, DEFAULT_MAX_REVOLUTIONS,
+    naming_the_step, RevolutionsSpec, SimulationSpec, UntilPeriodic, DEFAULT_MAX_REVOLUTIONS,
     DEFAULT_PERIODIC_TOLERANCE,
 };
 pub use spectra::{SpectraSpec, DEFAULT_MAX_BAND_HZ};
@@ -438,6 +438,7 @@ impl Case {
     pub fn run(&self, speed: f64) -> Result<ImpactResponse> {
         simulate(&self.system, &self.trajectory, speed, &self.options)
             .map_err(|e| ranges::keyed("[simulation]", ranges::keyed("", e)))
+            .map_err(simulation::naming_the_step)
     }
 
     /// Runs the case at its scenario speed.

@@ -130,3 +130,13 @@ impl SimulationSpec {
         Ok(Revolutions::UntilPeriodic { tolerance, max })
     }
 }
+
+/// An error of the integration named after the key that caused it: a step beyond the
+/// stability limit can only be the `time_step_us` the user gave (the automatic step is below
+/// it), so the message names that key; any other error unchanged.
+pub fn naming_the_step(error: Error) -> Error {
+    match error {
+        Error::TimeStepTooLarge { .. } => error.within("[simulation] time_step_us"),
+        other => other,
+    }
+}

@@ -3,7 +3,7 @@
 
 use crate::error::Result;
 use crate::interaction::{ImpactSummary, SimulationOptions, Simulator};
-use crate::scenario::Case;
+use crate::scenario::{naming_the_step, Case};
 use crate::spectrum::Band;
 use crate::study::outcome::resolving;
 use crate::study::CaseSpectra;
@@ -55,7 +55,8 @@ pub fn sweep(
                 stop_when_settled: false,
                 ..loaded.options.clone()
             };
-            let simulator = Simulator::new(loaded.system.clone(), options)?;
+            let simulator =
+                Simulator::new(loaded.system.clone(), options).map_err(naming_the_step)?;
             prepared.push((loaded, load_kn, simulator));
         }
     }
