@@ -150,6 +150,12 @@ impl ImpactMonitor {
 
     fn contact_changes_between(&mut self, a: &ContactSample, b: &ContactSample) {
         let crossings = Cubic::new(a.compression_knot(), b.compression_knot()).zero_crossings();
+        if crossings.is_empty() && a.compression > 0.0 && b.compression > 0.0 {
+            // The compression turned without reaching zero: a step in contact throughout, whose
+            // force minimum (and maximum) is that of any other.
+            self.in_contact_between(a, b);
+            return;
+        }
         for (time, direction) in crossings {
             if direction < 0.0 && self.loss_started.is_none() {
                 self.loss_started = Some(time);
