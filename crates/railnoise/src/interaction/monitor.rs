@@ -151,10 +151,20 @@ impl ImpactMonitor {
     fn contact_changes_between(&mut self, a: &ContactSample, b: &ContactSample) {
         let crossings = Cubic::new(a.compression_knot(), b.compression_knot()).zero_crossings();
         if crossings.is_empty() && a.compression > 0.0 && b.compression > 0.0 {
-            // The compression turned without reaching zero: a step in contact throughout, whose
-            // force minimum (and maximum) is that of any other.
-            self.in_contact_between(a, b);
-            return;
+            // The compression turned without reaching zero: in contact throughout, so the
+            // minimum is positive. The cubic of the force may dip below zero at so shallow a
+            // turn; the smaller sample bounds the minimum then.
+            let (time, force) = Cubic::new(a.force_knot(), b.force_knot()).minimum();
+            let lowest = if force > 0.0 {
+                (time, force)
+            } else if a.force <= b.force {
+                (a.time, a.force)
+            } else {
+                (b.time, b.force)
+            };
+            if lowest.1 < self.minimum.1 {
+                self.minimum = lowest;
+            }
         }
         for (time, direction) in crossings {
             if direction < 0.0 && self.loss_started.is_none() {
