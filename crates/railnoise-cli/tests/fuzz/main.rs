@@ -35,32 +35,6 @@ const SLOW: Duration = Duration::from_secs(5);
 /// Cases slower than [`SLOW`], with their scenario.
 static SLOW_CASES: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
-/// How often each known failure was met (see [`known`]).
-static KNOWN: Mutex<BTreeMap<&'static str, usize>> = Mutex::new(BTreeMap::new());
-
-/// Failures already reported and being fixed elsewhere, each with a regression test in
-/// `regressions.rs`: tolerated here (and counted) so that the harness finds new ones.
-fn known(generated: &Generated, message: &str) -> Option<&'static str> {
-    let text = generated.text();
-    let label = if message.contains("must be 1 to 16 states") {
-        "fit_order = 17 refused without naming fit_order"
-    } else if text.contains("model = \"rational\"")
-        && (message.contains("diverged")
-            || message.contains("NoConvergence")
-            || message == "exit code 2")
-    {
-        "a rational track that is unstable or far out of range: exit 2 instead of a refusal"
-    } else {
-        return None;
-    };
-    *KNOWN
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .entry(label)
-        .or_default() += 1;
-    Some(label)
-}
-
 fn total_cases() -> u32 {
     std::env::var("RAILNOISE_FUZZ_CASES")
         .ok()
@@ -114,9 +88,6 @@ fn fuzz<S: Strategy>(
         "fuzz: {cases} {what} cases in {:.1} s",
         start.elapsed().as_secs_f64()
     );
-    for (label, count) in KNOWN.lock().unwrap_or_else(|e| e.into_inner()).iter() {
-        println!("known failure, {count} times: {label}");
-    }
     for slow in SLOW_CASES.lock().unwrap_or_else(|e| e.into_inner()).iter() {
         println!("slow case: {slow}");
     }
@@ -150,9 +121,6 @@ fn read_file(name: &str) -> Result<String, String> {
 fn refused(generated: &Generated, error: railnoise::Error) -> Result<(), String> {
     use railnoise::Error as E;
     let message = error.to_string();
-    if known(generated, &message).is_some() {
-        return Ok(());
-    }
     if matches!(error.root(), E::Numerical(_) | E::Diverged { .. }) {
         return Err(format!("an internal failure (exit 2): {message}"));
     }
@@ -471,12 +439,7 @@ fn cli_case(case: &CommandCase) -> Result<(), String> {
                 return Err(format!("exit 1 changed --out: {changed:?}"));
             }
         }
-        code => {
-            let problem = format!("exit code {code}");
-            if code != 2 || known(&case.scenario, &problem).is_none() {
-                return Err(problem);
-            }
-        }
+        code => return Err(format!("exit code {code}")),
     }
     let left: Vec<PathBuf> = listing(dir.path())
         .into_keys()

@@ -1,5 +1,4 @@
-//! Failures the harness found, each as its minimal scenario: fixed ones assert the fix, the
-//! ones left to other work are `#[ignore]`d with what is wrong.
+//! Failures the harness found, each as its minimal scenario; each test failed before its fix.
 
 use crate::common::{railnoise, replaced};
 
@@ -31,7 +30,6 @@ fn a_rational_track_of_1e300_does_not_hang() {
 /// The same scenario exits 2 ("numerical failure: eigenvalues of the coupled system:
 /// NoConvergence"), naming no key: it should be refused with exit 1 naming numerator_si.
 #[test]
-#[ignore = "left: a rational track with 1e300 coefficients is not refused at the input (track/**)"]
 fn a_rational_track_of_1e300_is_refused() {
     let scenario = replaced(
         "model = \"wu-thompson-2002\"",
@@ -45,15 +43,22 @@ fn a_rational_track_of_1e300_is_refused() {
 }
 
 /// A third-order rational track whose b₃ is 1000 times Fig. 6's is not passive: the coupled
-/// system grows and `run`, `sweep` and `hybrid-check` exit 2 ("the time integration diverged
-/// at t = 36.9 ms"). An unstable track is the user's to fix: exit 1, naming the coefficients.
+/// system grew and `run`, `sweep` and `hybrid-check` exited 2 ("the time integration diverged
+/// at t = 36.9 ms"). It is refused, naming the coefficients, with or without
+/// `allow_out_of_range` (which lets its implausible static receptance through).
 #[test]
-#[ignore = "left: an unstable rational track diverges with exit 2 instead of being refused"]
 fn an_unstable_rational_track_is_refused() {
     let scenario = replaced(
         "model = \"wu-thompson-2002\"",
         "model = \"rational\"\nnumerator_si = [3.28e-06, 0.0187, 23600.0]\n\
          denominator_si = [1770.0, 12600000.0, 7870000000.0]",
+    );
+    let allowed = format!("{scenario}\n[simulation]\nallow_out_of_range = true\n");
+    let (code, stderr) = outcome("run", &allowed);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("numerator_si and denominator_si: the track is not passive"),
+        "{stderr}"
     );
     for command in ["run", "hybrid-check"] {
         let (code, stderr) = outcome(command, &scenario);

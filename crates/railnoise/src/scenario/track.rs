@@ -293,6 +293,7 @@ impl TrackSpec {
             } => {
                 let receptance =
                     RationalReceptance::new(numerator_si.clone(), denominator_si.clone())?;
+                require_passive(&receptance, "numerator_si and denominator_si", "")?;
                 return Ok(PreparedTrack::rational(receptance));
             }
             TrackSpec::Table1(t) => t.physical(),
@@ -522,6 +523,21 @@ fn check_rational(numerator: &[f64], denominator: &[f64], checker: &mut Checker)
     checker.derived(&PEAK_RECEPTANCE, PEAK_RECEPTANCE.key, peak)
 }
 
+/// Refuses a receptance that would give energy to the wheel (see
+/// [`RationalReceptance::active_frequency`]); `what` names the keys that made it.
+fn require_passive(receptance: &RationalReceptance, what: &str, advice: &str) -> Result<()> {
+    match receptance.active_frequency() {
+        None => Ok(()),
+        Some((frequency, ratio)) => Err(Error::Inconsistent {
+            message: format!(
+                "{what}: the track is not passive: Im H(iω) = {ratio:.2e} |H| > 0 at {frequency:.1} \
+                 Hz, so it would feed energy into the wheel and the coupled system would excite \
+                 itself (a passive receptance has Im H <= 0 at every frequency){advice}"
+            ),
+        }),
+    }
+}
+
 /// Fits eq. (7) to the physical track's exact receptance.
 fn fitted(physical: TrackParameters, keys: FitKeys) -> Result<PreparedTrack> {
     let [low_hz, high_hz] = keys.band_hz.unwrap_or(DEFAULT_FIT_BAND_HZ);
@@ -556,6 +572,14 @@ fn fitted(physical: TrackParameters, keys: FitKeys) -> Result<PreparedTrack> {
         Error::FitOrderUnsupported { .. } | Error::FitInaccurate { .. } => e.within("fit_order"),
         other => other,
     })?;
+    require_passive(
+        &fit.receptance,
+        &format!(
+            "fit_order = {} ({:?} fit)",
+            options.order, options.criterion
+        ),
+        "; choose another fit_order or fit_criterion",
+    )?;
     let state_space = if options.order <= DEFAULT_FIT_ORDER {
         fit.receptance.state_space()
     } else {

@@ -117,6 +117,25 @@ impl RationalReceptance {
         numerator / denominator
     }
 
+    /// The first frequency [Hz] at which the track would give energy to the wheel rather than
+    /// take it, with Im H / |H| there; `None` for a passive track.
+    ///
+    /// With e^{iωt}, a passive receptance has Im H(iω) ≤ 0 at every ω (the power a harmonic
+    /// force puts in, −½ω|F|² Im H, is never negative). A fit or a set of coefficients that
+    /// breaks this makes the coupled wheel–rail system excite itself: the wheel bounces all
+    /// the way round (81 losses of contact in one revolution) or the integration diverges.
+    /// Checked on a log grid of 1001 frequencies from 0.1 Hz to 100 kHz, far beyond the bands,
+    /// with a tolerance of 1e-6 |H| for round-off.
+    pub fn active_frequency(&self) -> Option<(f64, f64)> {
+        (0..=1000)
+            .map(|i| 0.1 * 10f64.powf(i as f64 * 6.0 / 1000.0))
+            .map(|f| {
+                let h = self.receptance(2.0 * std::f64::consts::PI * f);
+                (f, h.im / h.norm())
+            })
+            .find(|(_, ratio)| *ratio > 1e-6 || ratio.is_nan())
+    }
+
     /// H(0) = b_N / a_N [m/N], the static rail deflection per unit load.
     pub fn static_receptance(&self) -> f64 {
         self.numerator[self.order() - 1] / self.denominator[self.order() - 1]
@@ -211,5 +230,21 @@ mod tests {
         // s^2 - s + 1: poles in the right half-plane.
         assert!(RationalReceptance::new(vec![0.0, 1.0], vec![-1.0, 1.0]).is_err());
         assert!(RationalReceptance::new(vec![0.0, f64::NAN], vec![1.0, 1.0]).is_err());
+    }
+
+    #[test]
+    fn a_track_that_would_feed_the_wheel_is_found() {
+        assert_eq!(
+            RationalReceptance::wu_thompson_2002().active_frequency(),
+            None
+        );
+        // Fig. 6's third-order numerator with b₃ a hundredth of its value: Im H > 0 from
+        // about 500 Hz, where the coupled system excites itself.
+        let active =
+            RationalReceptance::new(vec![3.28e-06, 0.0187, 236.0], vec![1770.0, 1.26e7, 7.87e9])
+                .unwrap()
+                .active_frequency()
+                .expect("not passive");
+        assert!(active.0 > 100.0 && active.0 < 1000.0, "{active:?}");
     }
 }
