@@ -366,6 +366,22 @@ pub enum Error {
         /// Memory of the history kept, one revolution at a time [MB]; 0 without one.
         history_mb: f64,
     },
+    /// A radiating boundary (the outline of a section, the meridian of a body of revolution)
+    /// is not usable: too few vertices, a zero-length edge, zero area, a meridian that does
+    /// not start and end on the axis.
+    #[error("radiating boundary: {reason}")]
+    RadiatingBoundary {
+        /// What is wrong, with the numbers.
+        reason: String,
+    },
+    /// A boundary-element system could not be solved (a non-finite solution).
+    #[error("boundary elements at {frequency_hz} Hz ({elements} elements): the solution is not finite")]
+    BoundaryElementSolve {
+        /// The frequency [Hz].
+        frequency_hz: f64,
+        /// Elements in the mesh.
+        elements: usize,
+    },
 }
 
 /// Where a defect's key sits: `[[defect]] 2` or `[[defect]] 2, [[defect.also]] 1`.

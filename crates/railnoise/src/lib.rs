@@ -12,7 +12,8 @@
 //!    the linear frequency-domain interaction of eq. (9);
 //! 6. [`spectrum`]: the force of a revolution as a line spectrum, one-third octaves, dB;
 //! 7. [`roughness`]: the equivalent roughness of eq. (10), the input of a noise model;
-//! 8. [`hybrid`]: the hybrid method checked against direct integration (section 5.3).
+//! 8. [`hybrid`]: the hybrid method checked against direct integration (section 5.3);
+//! 9. [`radiation`]: radiation efficiencies of the rail, sleeper and wheel by boundary elements.
 //!
 //! [`study`] is the pipeline every front end calls (a case → response → spectra → levels, sweeps
 //! over speeds and loads, the hybrid check); [`paper`] holds the paper's cases; [`scenario`]
@@ -50,6 +51,7 @@ pub mod geometry;
 pub mod hybrid;
 pub mod interaction;
 pub mod paper;
+pub mod radiation;
 pub mod roughness;
 pub mod scenario;
 pub mod spectrum;

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
+pub mod radiation;
 pub mod track;
 pub mod wheel_fe;
 

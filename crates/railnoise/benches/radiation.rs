@@ -1,0 +1,2 @@
+//! Radiation benchmarks (placeholder, filled below).
+fn main() {}
