@@ -1,2 +1,47 @@
-//! Radiation benchmarks (placeholder, filled below).
-fn main() {}
+//! Radiation benchmarks: the UIC 60 rail's rigid-body σ by 2D boundary elements.
+//!
+//! `cargo bench -p railnoise --bench radiation`. Target (issue 10): the 24 one-third-octave
+//! bands 50 Hz–10 kHz, vertical and lateral, free field, ≤ 1 s on one core.
+
+use std::path::PathBuf;
+
+use divan::Bencher;
+use railnoise::radiation::{rigid_body_efficiencies, Medium, PlaneOptions, Section};
+use railnoise::spectrum::bands_between;
+
+fn main() {
+    divan::main();
+}
+
+/// The outline shipped with the integration tests, `[y, z]` [m].
+fn uic60() -> Section {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/uic60_rail_outline.csv");
+    let text = std::fs::read_to_string(path).expect("outline file");
+    let outline: Vec<[f64; 2]> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with('y'))
+        .map(|l| {
+            let mut cells = l.split(',').map(|c| c.trim().parse::<f64>().expect("number"));
+            [cells.next().expect("y"), cells.next().expect("z")]
+        })
+        .collect();
+    Section::new(&outline).expect("UIC 60 outline")
+}
+
+/// All 24 bands, both directions, default options (10 elements per wavelength, 100 at least).
+#[divan::bench(sample_count = 5)]
+fn uic60_24_bands(bencher: Bencher) {
+    let section = uic60();
+    let bands: Vec<f64> = bands_between(50.0, 10_000.0).iter().map(|b| b.centre).collect();
+    assert_eq!(bands.len(), 24);
+    let (medium, options) = (Medium::air(), PlaneOptions::default());
+    bencher.bench(|| rigid_body_efficiencies(divan::black_box(&section), &bands, &medium, &options).unwrap());
+}
+
+/// The 10 kHz band alone, the largest mesh.
+#[divan::bench(sample_count = 5)]
+fn uic60_10_khz(bencher: Bencher) {
+    let section = uic60();
+    let (medium, options) = (Medium::air(), PlaneOptions::default());
+    bencher.bench(|| rigid_body_efficiencies(divan::black_box(&section), &[10_000.0], &medium, &options).unwrap());
+}

@@ -283,3 +283,35 @@ fn the_uic60_conserves_energy_in_free_field_and_over_ground() {
         }
     }
 }
+
+#[test]
+fn the_chief_rows_remove_the_irregular_frequencies() {
+    // At an interior Dirichlet eigenvalue the plain equation is singular: without CHIEF points
+    // its solution is off by far more than the discretisation error; with them it is not.
+    let (radius, medium) = (0.5, Medium::air());
+    let meridian = Meridian::new(&sphere_meridian(radius, 720)).unwrap();
+    let frequency = frequency_of(std::f64::consts::PI, radius, &medium);
+    let exact = sphere_efficiency(0, std::f64::consts::PI);
+    let error = |chief_points: usize| {
+        let options = AxisymmetricOptions { chief_points, ..AxisymmetricOptions::default() };
+        let radiator = RingRadiator::new(&meridian, 0, frequency, &medium, &options).unwrap();
+        let velocity = vec![Complex64::new(1.0, 0.0); radiator.elements().len()];
+        relative(radiator.solve(&velocity).unwrap().efficiency(), exact)
+    };
+    let (plain, chief) = (error(0), error(12));
+    eprintln!("sphere l = 0 at ka = π: plain {:+.3} %, CHIEF {:+.3} %", 100.0 * plain, 100.0 * chief);
+    assert!(plain.abs() > 5.0 * chief.abs() && chief.abs() < 0.01, "plain {plain}, CHIEF {chief}");
+
+    let section = Section::new(&circle(0.1, 2000)).unwrap();
+    let ka = 2.404_825_557_695_773;
+    let frequency = frequency_of(ka, 0.1, &medium);
+    let error = |chief_points: usize| {
+        let options = PlaneOptions { chief_points, ..PlaneOptions::default() };
+        let radiator = PlaneRadiator::new(&section, frequency, &medium, &options).unwrap();
+        let velocity = vec![Complex64::new(1.0, 0.0); radiator.elements().len()];
+        relative(radiator.solve(&velocity).unwrap().efficiency(), cylinder_efficiency(0, ka))
+    };
+    let (plain, chief) = (error(0), error(16));
+    eprintln!("cylinder n = 0 at ka = j₀,₁: plain {:+.3} %, CHIEF {:+.3} %", 100.0 * plain, 100.0 * chief);
+    assert!(plain.abs() > 5.0 * chief.abs() && chief.abs() < 0.01, "plain {plain}, CHIEF {chief}");
+}
