@@ -21,7 +21,9 @@ fn uic60() -> Section {
         .lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with('y'))
         .map(|l| {
-            let mut cells = l.split(',').map(|c| c.trim().parse::<f64>().expect("number"));
+            let mut cells = l
+                .split(',')
+                .map(|c| c.trim().parse::<f64>().expect("number"));
             [cells.next().expect("y"), cells.next().expect("z")]
         })
         .collect();
@@ -32,10 +34,15 @@ fn uic60() -> Section {
 #[divan::bench(sample_count = 5)]
 fn uic60_24_bands(bencher: Bencher) {
     let section = uic60();
-    let bands: Vec<f64> = bands_between(50.0, 10_000.0).iter().map(|b| b.centre).collect();
+    let bands: Vec<f64> = bands_between(50.0, 10_000.0)
+        .iter()
+        .map(|b| b.centre)
+        .collect();
     assert_eq!(bands.len(), 24);
     let (medium, options) = (Medium::air(), PlaneOptions::default());
-    bencher.bench(|| rigid_body_efficiencies(divan::black_box(&section), &bands, &medium, &options).unwrap());
+    bencher.bench(|| {
+        rigid_body_efficiencies(divan::black_box(&section), &bands, &medium, &options).unwrap()
+    });
 }
 
 /// The 10 kHz band alone, the largest mesh.
@@ -43,5 +50,7 @@ fn uic60_24_bands(bencher: Bencher) {
 fn uic60_10_khz(bencher: Bencher) {
     let section = uic60();
     let (medium, options) = (Medium::air(), PlaneOptions::default());
-    bencher.bench(|| rigid_body_efficiencies(divan::black_box(&section), &[10_000.0], &medium, &options).unwrap());
+    bencher.bench(|| {
+        rigid_body_efficiencies(divan::black_box(&section), &[10_000.0], &medium, &options).unwrap()
+    });
 }

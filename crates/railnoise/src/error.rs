@@ -375,7 +375,9 @@ pub enum Error {
         reason: String,
     },
     /// A boundary-element system could not be solved (a non-finite solution).
-    #[error("boundary elements at {frequency_hz} Hz ({elements} elements): the solution is not finite")]
+    #[error(
+        "boundary elements at {frequency_hz} Hz ({elements} elements): the solution is not finite"
+    )]
     BoundaryElementSolve {
         /// The frequency [Hz].
         frequency_hz: f64,

@@ -9,12 +9,15 @@ use faer::linalg::solvers::{ColPivQr, SolveLstsq};
 use faer::Mat;
 use num_complex::Complex64;
 
-use super::boundary::{arc_lengths, check_edges, interior_points, interpolate, mesh, twice_signed_area, Element};
+use super::boundary::{
+    arc_lengths, check_edges, element_size, interior_points, interpolate, mesh, twice_signed_area,
+    Element,
+};
 use super::quadrature::GaussRule;
 use super::ring_kernel::RingKernel;
 use super::special::bessel_j;
 use super::Medium;
-use crate::error::{Allowed, Error, Result};
+use crate::error::{Error, Result};
 use crate::units::{require_positive, Unit};
 
 /// The meridian of a body of revolution in the (r, z) plane [m]: either a polyline from the
@@ -42,10 +45,19 @@ impl Meridian {
     pub fn new(points: &[[f64; 2]]) -> Result<Meridian> {
         let fail = |reason: String| Err(Error::RadiatingBoundary { reason });
         if points.len() < 2 {
-            return fail(format!("a meridian needs at least 2 points, got {}", points.len()));
+            return fail(format!(
+                "a meridian needs at least 2 points, got {}",
+                points.len()
+            ));
         }
-        if let Some(i) = points.iter().position(|p| !(p[0] >= 0.0) || !p[1].is_finite()) {
-            return fail(format!("meridian point {i} = ({}, {}) m: r must be ≥ 0 and finite", points[i][0], points[i][1]));
+        if let Some(i) = points
+            .iter()
+            .position(|p| p[0].is_nan() || p[0] < 0.0 || !p[0].is_finite() || !p[1].is_finite())
+        {
+            return fail(format!(
+                "meridian point {i} = ({}, {}) m: r must be ≥ 0 and finite",
+                points[i][0], points[i][1]
+            ));
         }
         let n = points.len();
         let closed = !(points[0][0] == 0.0 && points[n - 1][0] == 0.0);
@@ -54,7 +66,9 @@ impl Meridian {
             return fail(format!("meridian point {i} lies on the axis; only the two ends of an axis-to-axis meridian may"));
         }
         if closed && n < 3 {
-            return fail(format!("a closed meridian needs at least 3 points, got {n}"));
+            return fail(format!(
+                "a closed meridian needs at least 3 points, got {n}"
+            ));
         }
         check_edges(points, closed, "meridian")?;
         let twice_area = twice_signed_area(points);
@@ -66,7 +80,11 @@ impl Meridian {
         if reversed {
             vertices.reverse();
         }
-        Ok(Meridian { vertices, reversed, closed })
+        Ok(Meridian {
+            vertices,
+            reversed,
+            closed,
+        })
     }
 
     /// The vertices, in counter-clockwise order of the section [m].
@@ -76,7 +94,9 @@ impl Meridian {
 
     /// The length of the meridian [m].
     pub fn length(&self) -> f64 {
-        *arc_lengths(&self.vertices, self.closed).last().expect("edges")
+        *arc_lengths(&self.vertices, self.closed)
+            .last()
+            .expect("edges")
     }
 
     /// The area of the surface of revolution [m²] (of the polygonal meridian).
@@ -106,7 +126,11 @@ pub struct AxisymmetricOptions {
 impl Default for AxisymmetricOptions {
     /// 10 elements per wavelength, 40 on the meridian at least, 12 CHIEF points.
     fn default() -> Self {
-        AxisymmetricOptions { elements_per_wavelength: 10.0, min_elements: 40, chief_points: 12 }
+        AxisymmetricOptions {
+            elements_per_wavelength: 10.0,
+            min_elements: 40,
+            chief_points: 12,
+        }
     }
 }
 
@@ -159,36 +183,60 @@ impl RingRadiator {
     /// # Errors
     /// [`Error::OutOfRange`] for a non-positive frequency or fewer than 3 elements per
     /// wavelength.
-    pub fn new(meridian: &Meridian, order: usize, frequency: f64, medium: &Medium, options: &AxisymmetricOptions) -> Result<RingRadiator> {
+    pub fn new(
+        meridian: &Meridian,
+        order: usize,
+        frequency: f64,
+        medium: &Medium,
+        options: &AxisymmetricOptions,
+    ) -> Result<RingRadiator> {
         medium.validate()?;
         require_positive("frequency", frequency, Unit::HZ)?;
-        if !(options.elements_per_wavelength >= 3.0) {
-            return Err(Error::OutOfRange {
-                parameter: "elements_per_wavelength".into(),
-                value: options.elements_per_wavelength,
-                unit: Unit::NONE,
-                allowed: Allowed::Limit { relation: ">=", name: "3".into(), limit: 3.0 },
-            });
-        }
         let k = medium.wavenumber(frequency);
-        let size = (std::f64::consts::TAU / k / options.elements_per_wavelength).min(meridian.length() / options.min_elements.max(2) as f64);
+        let size = element_size(
+            k,
+            options.elements_per_wavelength,
+            meridian.length(),
+            options.min_elements,
+        )?;
         let elements = mesh(&meridian.vertices, meridian.closed, size);
         // Every order but 0 vanishes on the axis, where a CHIEF row would be empty.
         let r_max = meridian.vertices.iter().map(|p| p[0]).fold(0.0, f64::max);
         let min_r = if order == 0 { 0.0 } else { 0.1 * r_max };
         let chief = interior_points(&meridian.vertices, &elements, options.chief_points, min_r);
         let kernel = RingKernel::new(k, order);
-        let rows: Vec<[f64; 2]> = elements.iter().map(Element::midpoint).chain(chief.iter().copied()).collect();
+        let rows: Vec<[f64; 2]> = elements
+            .iter()
+            .map(Element::midpoint)
+            .chain(chief.iter().copied())
+            .collect();
         let mut single = Mat::<Complex64>::zeros(rows.len(), elements.len());
         let mut system = Mat::<Complex64>::zeros(rows.len(), elements.len());
         for (i, &x) in rows.iter().enumerate() {
             for (j, e) in elements.iter().enumerate() {
-                let (g, h) = if i == j { kernel.self_element(e) } else { kernel.element(x, e.start, e.end, 0) };
+                let (g, h) = if i == j {
+                    kernel.self_element(e)
+                } else {
+                    kernel.element(x, e.start, e.end, 0)
+                };
                 single[(i, j)] = g;
-                system[(i, j)] = if i == j { Complex64::new(0.5, 0.0) - h } else { -h };
+                system[(i, j)] = if i == j {
+                    Complex64::new(0.5, 0.0) - h
+                } else {
+                    -h
+                };
             }
         }
-        Ok(RingRadiator { meridian: meridian.clone(), elements, order, frequency, k, medium: *medium, single, system: system.col_piv_qr() })
+        Ok(RingRadiator {
+            meridian: meridian.clone(),
+            elements,
+            order,
+            frequency,
+            k,
+            medium: *medium,
+            single,
+            system: system.col_piv_qr(),
+        })
     }
 
     /// The elements of the mesh (points `[r, z]`, normals `[n_r, n_z]`).
@@ -218,17 +266,36 @@ impl RingRadiator {
     /// # Panics
     /// When `normal_velocity` does not have one value per element.
     pub fn solve(&self, normal_velocity: &[Complex64]) -> Result<RingField<'_>> {
-        assert_eq!(normal_velocity.len(), self.elements.len(), "one velocity per element");
-        let flux = Complex64::new(0.0, -std::f64::consts::TAU * self.frequency * self.medium.density);
+        assert_eq!(
+            normal_velocity.len(),
+            self.elements.len(),
+            "one velocity per element"
+        );
+        let flux = Complex64::new(
+            0.0,
+            -std::f64::consts::TAU * self.frequency * self.medium.density,
+        );
         let rhs = Mat::<Complex64>::from_fn(self.single.nrows(), 1, |i, _| {
-            -(0..normal_velocity.len()).map(|j| self.single[(i, j)] * flux * normal_velocity[j]).sum::<Complex64>()
+            -(0..normal_velocity.len())
+                .map(|j| self.single[(i, j)] * flux * normal_velocity[j])
+                .sum::<Complex64>()
         });
         let solution = self.system.solve_lstsq(&rhs);
         let pressure: Vec<Complex64> = (0..self.elements.len()).map(|j| solution[(j, 0)]).collect();
-        if pressure.iter().any(|p| !(p.re.is_finite() && p.im.is_finite())) {
-            return Err(Error::BoundaryElementSolve { frequency_hz: self.frequency, elements: self.elements.len() });
+        if pressure
+            .iter()
+            .any(|p| !(p.re.is_finite() && p.im.is_finite()))
+        {
+            return Err(Error::BoundaryElementSolve {
+                frequency_hz: self.frequency,
+                elements: self.elements.len(),
+            });
         }
-        Ok(RingField { radiator: self, pressure, normal_velocity: normal_velocity.to_vec() })
+        Ok(RingField {
+            radiator: self,
+            pressure,
+            normal_velocity: normal_velocity.to_vec(),
+        })
     }
 
     /// The radiation of a motion given at the meridian's vertices (in the order they were
@@ -242,7 +309,11 @@ impl RingRadiator {
     /// # Panics
     /// When `velocity` does not have one value per vertex.
     pub fn modal(&self, velocity: &[[Complex64; 2]]) -> Result<ModalRadiation> {
-        assert_eq!(velocity.len(), self.meridian.vertices.len(), "one velocity per meridian vertex");
+        assert_eq!(
+            velocity.len(),
+            self.meridian.vertices.len(),
+            "one velocity per meridian vertex"
+        );
         let mut velocity = velocity.to_vec();
         if self.meridian.reversed {
             velocity.reverse();
@@ -251,11 +322,18 @@ impl RingRadiator {
         let axial: Vec<Complex64> = velocity.iter().map(|v| v[0]).collect();
         let radial: Vec<Complex64> = velocity.iter().map(|v| v[1]).collect();
         let part = |values: &[Complex64], component: usize| -> Vec<Complex64> {
-            self.elements.iter().map(|e| interpolate(values, &arc, e.arc_length) * e.normal()[component]).collect()
+            self.elements
+                .iter()
+                .map(|e| interpolate(values, &arc, e.arc_length) * e.normal()[component])
+                .collect()
         };
         let (v_axial, v_radial) = (part(&axial, 1), part(&radial, 0));
         let total: Vec<Complex64> = v_axial.iter().zip(&v_radial).map(|(a, r)| a + r).collect();
-        let (whole, a, r) = (self.solve(&total)?, self.solve(&v_axial)?, self.solve(&v_radial)?);
+        let (whole, a, r) = (
+            self.solve(&total)?,
+            self.solve(&v_axial)?,
+            self.solve(&v_radial)?,
+        );
         Ok(ModalRadiation {
             power: whole.power(),
             power_axial: a.power(),
@@ -276,7 +354,11 @@ impl RingField<'_> {
             .elements
             .iter()
             .enumerate()
-            .map(|(j, e)| (self.pressure[j] * self.normal_velocity[j].conj()).re * e.midpoint()[0] * e.length())
+            .map(|(j, e)| {
+                (self.pressure[j] * self.normal_velocity[j].conj()).re
+                    * e.midpoint()[0]
+                    * e.length()
+            })
             .sum();
         0.5 * radiator.circumference_factor() * sum
     }
@@ -285,7 +367,12 @@ impl RingField<'_> {
     /// W / (ρ₀c₀ ½ ∫|v_n|² dS). Zero for a motion without normal velocity.
     pub fn efficiency(&self) -> f64 {
         let radiator = self.radiator;
-        let sum: f64 = radiator.elements.iter().enumerate().map(|(j, e)| self.normal_velocity[j].norm_sqr() * e.midpoint()[0] * e.length()).sum();
+        let sum: f64 = radiator
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(j, e)| self.normal_velocity[j].norm_sqr() * e.midpoint()[0] * e.length())
+            .sum();
         let mean_square = 0.5 * radiator.circumference_factor() * sum;
         if mean_square == 0.0 {
             0.0
@@ -302,7 +389,10 @@ impl RingField<'_> {
         let radiator = self.radiator;
         let (k, n) = (radiator.k, radiator.order);
         let (sin, cos) = polar.sin_cos();
-        let flux = Complex64::new(0.0, -std::f64::consts::TAU * radiator.frequency * radiator.medium.density);
+        let flux = Complex64::new(
+            0.0,
+            -std::f64::consts::TAU * radiator.frequency * radiator.medium.density,
+        );
         let rule = GaussRule::new(4);
         let mut sum = Complex64::new(0.0, 0.0);
         for (j, e) in radiator.elements.iter().enumerate() {
@@ -312,8 +402,14 @@ impl RingField<'_> {
                 let y = e.at(*t);
                 let beta = k * y[0] * sin;
                 let jn = bessel_j(n, beta);
-                let jn_prime = if n == 0 { -bessel_j(1, beta) } else { 0.5 * (bessel_j(n - 1, beta) - bessel_j(n + 1, beta)) };
-                let bracket = self.pressure[j] * Complex64::new(k * normal[0] * sin * jn_prime, k * normal[1] * cos * jn) - q * jn;
+                let jn_prime = if n == 0 {
+                    -bessel_j(1, beta)
+                } else {
+                    0.5 * (bessel_j(n - 1, beta) - bessel_j(n + 1, beta))
+                };
+                let bracket = self.pressure[j]
+                    * Complex64::new(k * normal[0] * sin * jn_prime, k * normal[1] * cos * jn)
+                    - q * jn;
                 sum += bracket * Complex64::from_polar(y[0] * w * e.length(), k * y[1] * cos);
             }
         }
@@ -324,7 +420,11 @@ impl RingField<'_> {
     /// [`Self::power`] for an exact solution.
     pub fn far_field_power(&self) -> f64 {
         let radiator = self.radiator;
-        let size = radiator.elements.iter().map(|e| e.midpoint()[0].hypot(e.midpoint()[1])).fold(0.0, f64::max);
+        let size = radiator
+            .elements
+            .iter()
+            .map(|e| e.midpoint()[0].hypot(e.midpoint()[1]))
+            .fold(0.0, f64::max);
         let rule = GaussRule::new(((2.0 * radiator.k * size) as usize + 24).min(400));
         let integral: f64 = rule
             .nodes

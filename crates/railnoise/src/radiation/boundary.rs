@@ -7,7 +7,8 @@
 //! (the meridian closed along the axis) is counter-clockwise, so the outward normal of an
 //! element is its tangent turned clockwise.
 
-use crate::error::{Error, Result};
+use crate::error::{Allowed, Error, Result};
+use crate::units::Unit;
 
 /// A vertex is kept as an element end when the outline turns by more than this there [rad]:
 /// a corner of the body, which equal-arc-length nodes would cut.
@@ -33,24 +34,60 @@ impl Element {
 
     /// Midpoint, the collocation point [m].
     pub fn midpoint(&self) -> [f64; 2] {
-        [0.5 * (self.start[0] + self.end[0]), 0.5 * (self.start[1] + self.end[1])]
+        [
+            0.5 * (self.start[0] + self.end[0]),
+            0.5 * (self.start[1] + self.end[1]),
+        ]
     }
 
     /// Unit outward normal (into the fluid).
     pub fn normal(&self) -> [f64; 2] {
         let l = self.length();
-        [(self.end[1] - self.start[1]) / l, -(self.end[0] - self.start[0]) / l]
+        [
+            (self.end[1] - self.start[1]) / l,
+            -(self.end[0] - self.start[0]) / l,
+        ]
     }
 
     /// The point at `t` ∈ [0, 1] from `start` to `end` [m].
     pub(crate) fn at(&self, t: f64) -> [f64; 2] {
-        [self.start[0] + t * (self.end[0] - self.start[0]), self.start[1] + t * (self.end[1] - self.start[1])]
+        [
+            self.start[0] + t * (self.end[0] - self.start[0]),
+            self.start[1] + t * (self.end[1] - self.start[1]),
+        ]
     }
 
     /// Distance from `point` to the nearest point of the element [m].
     pub(crate) fn distance_to(&self, point: [f64; 2]) -> f64 {
         distance_to_segment(point, self.start, self.end)
     }
+}
+
+/// The element size [m] for `elements_per_wavelength` at wavenumber `k` [rad/m], and at
+/// least `min_elements` on a boundary of `length` [m].
+///
+/// # Errors
+/// [`Error::OutOfRange`] for fewer than 3 elements per wavelength (or NaN).
+pub(crate) fn element_size(
+    k: f64,
+    elements_per_wavelength: f64,
+    length: f64,
+    min_elements: usize,
+) -> Result<f64> {
+    if elements_per_wavelength.is_nan() || elements_per_wavelength < 3.0 {
+        return Err(Error::OutOfRange {
+            parameter: "elements_per_wavelength".into(),
+            value: elements_per_wavelength,
+            unit: Unit::NONE,
+            allowed: Allowed::Limit {
+                relation: ">=",
+                name: "3".into(),
+                limit: 3.0,
+            },
+        });
+    }
+    Ok((std::f64::consts::TAU / k / elements_per_wavelength)
+        .min(length / min_elements.max(3) as f64))
 }
 
 /// Distance from `p` to the segment a–b [m].
@@ -78,11 +115,16 @@ pub(crate) fn check_edges(points: &[[f64; 2]], closed: bool, what: &str) -> Resu
     for i in 0..edges {
         let (a, b) = (points[i], points[(i + 1) % n]);
         if !(a[0].is_finite() && a[1].is_finite()) {
-            return Err(Error::RadiatingBoundary { reason: format!("{what}: vertex {i} is not finite") });
+            return Err(Error::RadiatingBoundary {
+                reason: format!("{what}: vertex {i} is not finite"),
+            });
         }
         if (b[0] - a[0]).hypot(b[1] - a[1]) == 0.0 {
             return Err(Error::RadiatingBoundary {
-                reason: format!("{what}: edge {i} from ({}, {}) m has zero length", a[0], a[1]),
+                reason: format!(
+                    "{what}: edge {i} from ({}, {}) m has zero length",
+                    a[0], a[1]
+                ),
             });
         }
     }
@@ -121,20 +163,32 @@ pub(crate) fn mesh(points: &[[f64; 2]], closed: bool, max_length: f64) -> Vec<El
     let n = points.len();
     let mut breaks: Vec<usize> = (0..n).filter(|&i| is_corner(points, closed, i)).collect();
     if !closed {
-        breaks = std::iter::once(0).chain(breaks).chain(std::iter::once(n - 1)).collect();
+        breaks = std::iter::once(0)
+            .chain(breaks)
+            .chain(std::iter::once(n - 1))
+            .collect();
         breaks.dedup();
     } else if breaks.is_empty() {
         breaks.push(0);
     }
     let total = *arc.last().expect("at least one edge");
-    let spans = if closed { breaks.len() } else { breaks.len() - 1 };
+    let spans = if closed {
+        breaks.len()
+    } else {
+        breaks.len() - 1
+    };
     let mut elements = Vec::new();
     for b in 0..spans {
         let s0 = arc[breaks[b]];
-        let s1 = if b + 1 < breaks.len() { arc[breaks[b + 1]] } else { total + arc[breaks[0]] };
+        let s1 = if b + 1 < breaks.len() {
+            arc[breaks[b + 1]]
+        } else {
+            total + arc[breaks[0]]
+        };
         let count = ((s1 - s0) / max_length).ceil().max(1.0) as usize;
         // Arc lengths past the end wrap round a closed outline (they never do on an open one).
-        let point_at = |s: f64| point_on(points, &arc, closed, if s > total { s - total } else { s });
+        let point_at =
+            |s: f64| point_on(points, &arc, closed, if s > total { s - total } else { s });
         for j in 0..count {
             let a = s0 + (s1 - s0) * j as f64 / count as f64;
             let b = s0 + (s1 - s0) * (j + 1) as f64 / count as f64;
@@ -192,7 +246,12 @@ pub(crate) fn inside(polygon: &[[f64; 2]], p: [f64; 2]) -> bool {
 /// where every circumferential order but 0 vanishes). Chosen from a Halton sequence over the
 /// bounding box: those at least 15 % of the deepest candidate's depth from the boundary, then
 /// the farthest from those already taken, one at a time. Deterministic.
-pub(crate) fn interior_points(polygon: &[[f64; 2]], boundary: &[Element], count: usize, min_first: f64) -> Vec<[f64; 2]> {
+pub(crate) fn interior_points(
+    polygon: &[[f64; 2]],
+    boundary: &[Element],
+    count: usize,
+    min_first: f64,
+) -> Vec<[f64; 2]> {
     let (mut low, mut high) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
     for p in polygon {
         for d in 0..2 {
@@ -201,16 +260,35 @@ pub(crate) fn interior_points(polygon: &[[f64; 2]], boundary: &[Element], count:
         }
     }
     let candidates: Vec<([f64; 2], f64)> = (1..=4000)
-        .map(|i| [low[0] + halton(i, 2) * (high[0] - low[0]), low[1] + halton(i, 3) * (high[1] - low[1])])
+        .map(|i| {
+            [
+                low[0] + halton(i, 2) * (high[0] - low[0]),
+                low[1] + halton(i, 3) * (high[1] - low[1]),
+            ]
+        })
         .filter(|&p| p[0] >= min_first && inside(polygon, p))
-        .map(|p| (p, boundary.iter().map(|e| e.distance_to(p)).fold(f64::INFINITY, f64::min)))
+        .map(|p| {
+            (
+                p,
+                boundary
+                    .iter()
+                    .map(|e| e.distance_to(p))
+                    .fold(f64::INFINITY, f64::min),
+            )
+        })
         .collect();
     let deepest = candidates.iter().map(|c| c.1).fold(0.0, f64::max);
-    let deep: Vec<[f64; 2]> = candidates.iter().filter(|c| c.1 >= 0.15 * deepest).map(|c| c.0).collect();
+    let deep: Vec<[f64; 2]> = candidates
+        .iter()
+        .filter(|c| c.1 >= 0.15 * deepest)
+        .map(|c| c.0)
+        .collect();
     let mut chosen: Vec<[f64; 2]> = Vec::with_capacity(count);
     let mut nearest = vec![f64::INFINITY; deep.len()];
     while chosen.len() < count.min(deep.len()) {
-        let next = (0..deep.len()).max_by(|&a, &b| nearest[a].total_cmp(&nearest[b])).expect("candidates");
+        let next = (0..deep.len())
+            .max_by(|&a, &b| nearest[a].total_cmp(&nearest[b]))
+            .expect("candidates");
         let p = deep[next];
         chosen.push(p);
         for (q, d) in deep.iter().zip(nearest.iter_mut()) {

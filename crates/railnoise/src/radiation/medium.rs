@@ -16,7 +16,10 @@ impl Medium {
     /// Air at 20 °C and 1 atm: ρ₀ = 1.21 kg/m³, c₀ = 343 m/s (Kinsler, Frey, Coppens and
     /// Sanders, *Fundamentals of Acoustics*, 4th ed., Appendix A10).
     pub fn air() -> Medium {
-        Medium { density: 1.21, sound_speed: 343.0 }
+        Medium {
+            density: 1.21,
+            sound_speed: 343.0,
+        }
     }
 
     /// Checks that both properties are finite and positive.

@@ -43,5 +43,7 @@ pub use boundary::Element;
 pub use exact::{cylinder_efficiency, sphere_efficiency};
 pub use medium::Medium;
 pub use piston::{circular_piston_efficiency, rectangular_piston_efficiency};
-pub use plane::{rigid_body_efficiencies, PlaneField, PlaneOptions, PlaneRadiator, RigidBodyEfficiency};
+pub use plane::{
+    rigid_body_efficiencies, PlaneField, PlaneOptions, PlaneRadiator, RigidBodyEfficiency,
+};
 pub use section::Section;

@@ -19,7 +19,12 @@ pub fn rectangular_piston_efficiency(length: f64, width: f64, k: f64) -> f64 {
         let count = panels(extent);
         let step = extent / count as f64;
         (0..count)
-            .flat_map(|p| rule.nodes.iter().zip(&rule.weights).map(move |(t, w)| ((p as f64 + t) * step, w * step)))
+            .flat_map(|p| {
+                rule.nodes
+                    .iter()
+                    .zip(&rule.weights)
+                    .map(move |(t, w)| ((p as f64 + t) * step, w * step))
+            })
             .collect()
     };
     let (us, vs) = (axis(length), axis(width));

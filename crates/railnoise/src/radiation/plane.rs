@@ -10,7 +10,7 @@ use faer::linalg::solvers::{ColPivQr, SolveLstsq};
 use faer::Mat;
 use num_complex::Complex64;
 
-use super::boundary::{interior_points, mesh, Element};
+use super::boundary::{element_size, interior_points, mesh, Element};
 use super::quadrature::GaussRule;
 use super::special::{hankel2_0, hankel2_1};
 use super::{Medium, Section};
@@ -40,7 +40,13 @@ impl Default for PlaneOptions {
     /// 10 elements per wavelength and 100 on the perimeter at least, free field, k_x = 0,
     /// 16 CHIEF points.
     fn default() -> Self {
-        PlaneOptions { elements_per_wavelength: 10.0, min_elements: 100, ground: None, axial_wavenumber: 0.0, chief_points: 16 }
+        PlaneOptions {
+            elements_per_wavelength: 10.0,
+            min_elements: 100,
+            ground: None,
+            axial_wavenumber: 0.0,
+            chief_points: 16,
+        }
     }
 }
 
@@ -89,44 +95,65 @@ impl PlaneRadiator {
     /// # Errors
     /// [`Error::OutOfRange`] for a non-positive frequency, fewer than 3 elements per
     /// wavelength, a ground line that is not below the section, or k_x ≥ k₀.
-    pub fn new(section: &Section, frequency: f64, medium: &Medium, options: &PlaneOptions) -> Result<PlaneRadiator> {
+    pub fn new(
+        section: &Section,
+        frequency: f64,
+        medium: &Medium,
+        options: &PlaneOptions,
+    ) -> Result<PlaneRadiator> {
         medium.validate()?;
         require_positive("frequency", frequency, Unit::HZ)?;
         require_non_negative("axial_wavenumber", options.axial_wavenumber, Unit::NONE)?;
-        if !(options.elements_per_wavelength >= 3.0) {
-            return Err(Error::OutOfRange {
-                parameter: "elements_per_wavelength".into(),
-                value: options.elements_per_wavelength,
-                unit: Unit::NONE,
-                allowed: Allowed::Limit { relation: ">=", name: "3".into(), limit: 3.0 },
-            });
-        }
         let k0 = medium.wavenumber(frequency);
         if options.axial_wavenumber >= k0 {
             return Err(Error::OutOfRange {
                 parameter: "axial_wavenumber".into(),
                 value: options.axial_wavenumber,
                 unit: Unit::NONE,
-                allowed: Allowed::Limit { relation: "<", name: "the acoustic wavenumber ω/c₀ [rad/m]".into(), limit: k0 },
+                allowed: Allowed::Limit {
+                    relation: "<",
+                    name: "the acoustic wavenumber ω/c₀ [rad/m]".into(),
+                    limit: k0,
+                },
             });
         }
         if let Some(ground) = options.ground {
-            if !(ground < section.lowest()) {
+            if ground.is_nan() || ground >= section.lowest() {
                 return Err(Error::OutOfRange {
                     parameter: "ground".into(),
                     value: ground,
                     unit: Unit::M,
-                    allowed: Allowed::Limit { relation: "<", name: "the lowest point of the section".into(), limit: section.lowest() },
+                    allowed: Allowed::Limit {
+                        relation: "<",
+                        name: "the lowest point of the section".into(),
+                        limit: section.lowest(),
+                    },
                 });
             }
         }
         let k = (k0 * k0 - options.axial_wavenumber.powi(2)).sqrt();
-        let size = (std::f64::consts::TAU / k / options.elements_per_wavelength)
-            .min(section.perimeter() / options.min_elements.max(3) as f64);
+        let size = element_size(
+            k,
+            options.elements_per_wavelength,
+            section.perimeter(),
+            options.min_elements,
+        )?;
         let elements = mesh(section.vertices(), true, size);
-        let chief = interior_points(section.vertices(), &elements, options.chief_points, f64::NEG_INFINITY);
-        let kernel = Kernel { k, ground: options.ground };
-        let rows: Vec<[f64; 2]> = elements.iter().map(Element::midpoint).chain(chief.iter().copied()).collect();
+        let chief = interior_points(
+            section.vertices(),
+            &elements,
+            options.chief_points,
+            f64::NEG_INFINITY,
+        );
+        let kernel = Kernel {
+            k,
+            ground: options.ground,
+        };
+        let rows: Vec<[f64; 2]> = elements
+            .iter()
+            .map(Element::midpoint)
+            .chain(chief.iter().copied())
+            .collect();
         let (single, double) = kernel.matrices(&rows, &elements);
         let system = Mat::<Complex64>::from_fn(rows.len(), elements.len(), |i, j| {
             let free = if i == j { 0.5 } else { 0.0 };
@@ -163,19 +190,38 @@ impl PlaneRadiator {
     /// # Panics
     /// When `normal_velocity` does not have one value per element.
     pub fn solve(&self, normal_velocity: &[Complex64]) -> Result<PlaneField<'_>> {
-        assert_eq!(normal_velocity.len(), self.elements.len(), "one velocity per element");
+        assert_eq!(
+            normal_velocity.len(),
+            self.elements.len(),
+            "one velocity per element"
+        );
         let omega = std::f64::consts::TAU * self.frequency;
         // ∂p/∂n = −iωρ₀ v_n; the right-hand side is −∫ G ∂p/∂n.
-        let flux: Vec<Complex64> = normal_velocity.iter().map(|v| Complex64::new(0.0, -omega * self.medium.density) * v).collect();
+        let flux: Vec<Complex64> = normal_velocity
+            .iter()
+            .map(|v| Complex64::new(0.0, -omega * self.medium.density) * v)
+            .collect();
         let rhs = Mat::<Complex64>::from_fn(self.single.nrows(), 1, |i, _| {
-            -(0..flux.len()).map(|j| self.single[(i, j)] * flux[j]).sum::<Complex64>()
+            -(0..flux.len())
+                .map(|j| self.single[(i, j)] * flux[j])
+                .sum::<Complex64>()
         });
         let solution = self.system.solve_lstsq(&rhs);
         let pressure: Vec<Complex64> = (0..self.elements.len()).map(|j| solution[(j, 0)]).collect();
-        if pressure.iter().any(|p| !(p.re.is_finite() && p.im.is_finite())) {
-            return Err(Error::BoundaryElementSolve { frequency_hz: self.frequency, elements: self.elements.len() });
+        if pressure
+            .iter()
+            .any(|p| !(p.re.is_finite() && p.im.is_finite()))
+        {
+            return Err(Error::BoundaryElementSolve {
+                frequency_hz: self.frequency,
+                elements: self.elements.len(),
+            });
         }
-        Ok(PlaneField { radiator: self, pressure, normal_velocity: normal_velocity.to_vec() })
+        Ok(PlaneField {
+            radiator: self,
+            pressure,
+            normal_velocity: normal_velocity.to_vec(),
+        })
     }
 
     /// The field of a rigid-body motion of unit velocity amplitude along the unit vector
@@ -210,14 +256,19 @@ impl PlaneField<'_> {
     /// The radiated power per unit length from the surface, W′ = ½ Re ∫ p v_n* ds [W/m].
     pub fn power(&self) -> f64 {
         let elements = &self.radiator.elements;
-        0.5 * (0..elements.len()).map(|j| (self.pressure[j] * self.normal_velocity[j].conj()).re * elements[j].length()).sum::<f64>()
+        0.5 * (0..elements.len())
+            .map(|j| (self.pressure[j] * self.normal_velocity[j].conj()).re * elements[j].length())
+            .sum::<f64>()
     }
 
     /// σ referred to the mesh's perimeter and the mean-square normal velocity:
     /// W′ / (ρ₀c₀ ½ ∫|v_n|² ds).
     pub fn efficiency(&self) -> f64 {
         let elements = &self.radiator.elements;
-        let mean_square: f64 = 0.5 * (0..elements.len()).map(|j| self.normal_velocity[j].norm_sqr() * elements[j].length()).sum::<f64>();
+        let mean_square: f64 = 0.5
+            * (0..elements.len())
+                .map(|j| self.normal_velocity[j].norm_sqr() * elements[j].length())
+                .sum::<f64>();
         self.power() / (self.radiator.medium.impedance() * mean_square)
     }
 
@@ -231,20 +282,28 @@ impl PlaneField<'_> {
         let omega = std::f64::consts::TAU * self.radiator.frequency;
         let mut sum = Complex64::new(0.0, 0.0);
         for (j, e) in self.radiator.elements.iter().enumerate() {
-            let flux = Complex64::new(0.0, -omega * self.radiator.medium.density) * self.normal_velocity[j];
+            let flux = Complex64::new(0.0, -omega * self.radiator.medium.density)
+                * self.normal_velocity[j];
             for (a, b) in self.radiator.kernel().images(e) {
                 let normal = normal_of(a, b);
                 let length = (b[0] - a[0]).hypot(b[1] - a[1]);
-                let slope = Complex64::new(0.0, k * (direction[0] * normal[0] + direction[1] * normal[1]));
+                let slope = Complex64::new(
+                    0.0,
+                    k * (direction[0] * normal[0] + direction[1] * normal[1]),
+                );
                 for (t, w) in rule.nodes.iter().zip(&rule.weights) {
                     let y = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
-                    let phase = Complex64::from_polar(1.0, k * (direction[0] * y[0] + direction[1] * y[1]));
+                    let phase =
+                        Complex64::from_polar(1.0, k * (direction[0] * y[0] + direction[1] * y[1]));
                     sum += (self.pressure[j] * slope - flux) * phase * (w * length);
                 }
             }
         }
         // −(i/4) H₀⁽²⁾(kR) → −(i/4) √(2/(πkr)) e^{−i(kr − π/4)} e^{ik x̂·y}.
-        Complex64::new(0.0, -0.25) * (2.0 / (std::f64::consts::PI * k)).sqrt() * Complex64::from_polar(1.0, std::f64::consts::FRAC_PI_4) * sum
+        Complex64::new(0.0, -0.25)
+            * (2.0 / (std::f64::consts::PI * k)).sqrt()
+            * Complex64::from_polar(1.0, std::f64::consts::FRAC_PI_4)
+            * sum
     }
 
     /// The radiated power per unit length from the far field, W′ = ∫ k|D|²/(2ρ₀ω) dθ over the
@@ -252,15 +311,26 @@ impl PlaneField<'_> {
     /// an exact solution, so their difference measures the error of the discretisation.
     pub fn far_field_power(&self) -> f64 {
         let radiator = self.radiator;
-        let radius = radiator.elements.iter().map(|e| e.midpoint()[0].hypot(e.midpoint()[1])).fold(0.0, f64::max);
+        let radius = radiator
+            .elements
+            .iter()
+            .map(|e| e.midpoint()[0].hypot(e.midpoint()[1]))
+            .fold(0.0, f64::max);
         let ground_depth = radiator.ground.map_or(0.0, f64::abs);
         // The trapezoidal rule is spectrally accurate for the periodic |D|²; its bandwidth is
         // about 2k times the radius of the sources (images included).
         let count = (8.0 * radiator.k * (radius + 2.0 * ground_depth)) as usize + 64;
         let step = std::f64::consts::TAU / count as f64;
-        let total: f64 = (0..count).map(|i| self.far_field(i as f64 * step).norm_sqr()).sum::<f64>() * step;
+        let total: f64 = (0..count)
+            .map(|i| self.far_field(i as f64 * step).norm_sqr())
+            .sum::<f64>()
+            * step;
         // Over a ground line the field is symmetric about it: half of the full circle.
-        let total = if radiator.ground.is_some() { 0.5 * total } else { total };
+        let total = if radiator.ground.is_some() {
+            0.5 * total
+        } else {
+            total
+        };
         let omega = std::f64::consts::TAU * radiator.frequency;
         radiator.k * total / (2.0 * radiator.medium.density * omega)
     }
@@ -268,7 +338,10 @@ impl PlaneField<'_> {
 
 impl PlaneRadiator {
     fn kernel(&self) -> Kernel {
-        Kernel { k: self.k, ground: self.ground }
+        Kernel {
+            k: self.k,
+            ground: self.ground,
+        }
     }
 }
 
@@ -276,7 +349,12 @@ impl PlaneRadiator {
 ///
 /// # Errors
 /// As [`PlaneRadiator::new`] and [`PlaneRadiator::solve`].
-pub fn rigid_body_efficiencies(section: &Section, frequencies: &[f64], medium: &Medium, options: &PlaneOptions) -> Result<Vec<RigidBodyEfficiency>> {
+pub fn rigid_body_efficiencies(
+    section: &Section,
+    frequencies: &[f64],
+    medium: &Medium,
+    options: &PlaneOptions,
+) -> Result<Vec<RigidBodyEfficiency>> {
     frequencies
         .iter()
         .map(|&frequency| {
@@ -292,7 +370,12 @@ pub fn rigid_body_efficiencies(section: &Section, frequencies: &[f64], medium: &
 
 /// The outward normal of the element from `a` to `b` (counter-clockwise boundary).
 fn normal_of(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
-    Element { start: a, end: b, arc_length: 0.0 }.normal()
+    Element {
+        start: a,
+        end: b,
+        arc_length: 0.0,
+    }
+    .normal()
 }
 
 /// The 2D Green's function at wavenumber k, with an image in the line z = ground.
@@ -306,21 +389,36 @@ impl Kernel {
     /// The element and, over a ground line, its mirror image, as (start, end) with the ends
     /// swapped so that the image's normal is the mirrored normal.
     fn images(&self, e: &Element) -> impl Iterator<Item = ([f64; 2], [f64; 2])> {
-        let mirror = self.ground.map(|g| ([e.end[0], 2.0 * g - e.end[1]], [e.start[0], 2.0 * g - e.start[1]]));
+        let mirror = self.ground.map(|g| {
+            (
+                [e.end[0], 2.0 * g - e.end[1]],
+                [e.start[0], 2.0 * g - e.start[1]],
+            )
+        });
         std::iter::once((e.start, e.end)).chain(mirror)
     }
 
     /// ∫ G and ∫ ∂G/∂n_y over each element (and its image) seen from each row point.
-    fn matrices(&self, rows: &[[f64; 2]], elements: &[Element]) -> (Mat<Complex64>, Mat<Complex64>) {
+    fn matrices(
+        &self,
+        rows: &[[f64; 2]],
+        elements: &[Element],
+    ) -> (Mat<Complex64>, Mat<Complex64>) {
         let mut single = Mat::<Complex64>::zeros(rows.len(), elements.len());
         let mut double = Mat::<Complex64>::zeros(rows.len(), elements.len());
-        let rules = Rules { regular: GaussRule::new(6), log: GaussRule::new(16) };
+        let rules = Rules {
+            regular: GaussRule::new(6),
+            log: GaussRule::new(16),
+        };
         for (i, &x) in rows.iter().enumerate() {
             for (j, e) in elements.iter().enumerate() {
                 let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
                 for (image, (a, b)) in self.images(e).enumerate() {
                     let (gi, hi) = if i == j && image == 0 {
-                        (self.self_single(e.length(), &rules.log), Complex64::new(0.0, 0.0))
+                        (
+                            self.self_single(e.length(), &rules.log),
+                            Complex64::new(0.0, 0.0),
+                        )
                     } else {
                         self.element(x, a, b, &rules.regular, 0)
                     };
@@ -336,7 +434,14 @@ impl Kernel {
 
     /// (∫ G ds, ∫ ∂G/∂n_y ds) over the segment a–b from x, bisected until each piece is no
     /// longer than its distance from x (so that 6 Gauss points reach ~1e-8 relative).
-    fn element(&self, x: [f64; 2], a: [f64; 2], b: [f64; 2], rule: &GaussRule, depth: usize) -> (Complex64, Complex64) {
+    fn element(
+        &self,
+        x: [f64; 2],
+        a: [f64; 2],
+        b: [f64; 2],
+        rule: &GaussRule,
+        depth: usize,
+    ) -> (Complex64, Complex64) {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         let distance = super::boundary::distance_to_segment(x, a, b);
         if distance < length && depth < 24 {
@@ -348,7 +453,10 @@ impl Kernel {
         let normal = normal_of(a, b);
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
         for (t, w) in rule.nodes.iter().zip(&rule.weights) {
-            let d = [x[0] - (a[0] + t * (b[0] - a[0])), x[1] - (a[1] + t * (b[1] - a[1]))];
+            let d = [
+                x[0] - (a[0] + t * (b[0] - a[0])),
+                x[1] - (a[1] + t * (b[1] - a[1])),
+            ];
             let r = d[0].hypot(d[1]);
             let kr = self.k * r;
             // G = −(i/4) H₀⁽²⁾(kR); ∂G/∂n_y = −(ik/4) H₁⁽²⁾(kR) (x − y)·n_y / R.
@@ -371,7 +479,9 @@ impl Kernel {
             .zip(&rule.weights)
             .map(|(s, w)| {
                 let t = s * half;
-                (Complex64::new(0.0, -0.25) * hankel2_0(self.k * t) + t.ln() / std::f64::consts::TAU) * *w
+                (Complex64::new(0.0, -0.25) * hankel2_0(self.k * t)
+                    + t.ln() / std::f64::consts::TAU)
+                    * *w
             })
             .sum();
         exact + rest * length

@@ -58,10 +58,18 @@ mod tests {
         for n in [1, 2, 5, 8, 16, 40] {
             let rule = GaussRule::new(n);
             for degree in 0..2 * n {
-                let sum: f64 = rule.nodes.iter().zip(&rule.weights).map(|(x, w)| w * x.powi(degree as i32)).sum();
+                let sum: f64 = rule
+                    .nodes
+                    .iter()
+                    .zip(&rule.weights)
+                    .map(|(x, w)| w * x.powi(degree as i32))
+                    .sum();
                 // ∫₀¹ x^d dx = 1/(d+1); round-off of n terms of order one.
                 let exact = 1.0 / (degree + 1) as f64;
-                assert!((sum - exact).abs() < 1e-13, "n = {n}, degree {degree}: {sum} vs {exact}");
+                assert!(
+                    (sum - exact).abs() < 1e-13,
+                    "n = {n}, degree {degree}: {sum} vs {exact}"
+                );
             }
         }
     }

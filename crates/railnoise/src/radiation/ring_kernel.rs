@@ -33,12 +33,24 @@ pub(crate) struct RingKernel {
 
 impl RingKernel {
     pub(crate) fn new(k: f64, order: usize) -> RingKernel {
-        RingKernel { k, order, rule: GaussRule::new(8), meridian_rule: GaussRule::new(6) }
+        RingKernel {
+            k,
+            order,
+            rule: GaussRule::new(8),
+            meridian_rule: GaussRule::new(6),
+        }
     }
 
     /// (g cos nφ, ∂g/∂n_y cos nφ) at x from the point of the ring at y with normal `normal`
     /// and angle φ, given s = sin²(φ/2).
-    fn point(&self, x: [f64; 2], y: [f64; 2], normal: [f64; 2], s: f64, cos_n: f64) -> (Complex64, Complex64) {
+    fn point(
+        &self,
+        x: [f64; 2],
+        y: [f64; 2],
+        normal: [f64; 2],
+        s: f64,
+        cos_n: f64,
+    ) -> (Complex64, Complex64) {
         let (dr, dz) = (x[0] - y[0], x[1] - y[1]);
         let r = (dr * dr + dz * dz + 4.0 * x[0] * y[0] * s).sqrt();
         let g = Complex64::from_polar(QUARTER_PI_INV / r, -self.k * r) * cos_n;
@@ -50,7 +62,9 @@ impl RingKernel {
 
     /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ [rad].
     fn longest_panel(&self, x: [f64; 2], y: [f64; 2]) -> f64 {
-        2.5 / (self.k * (x[0] * y[0]).sqrt()).max(self.order as f64).max(1.0)
+        2.5 / (self.k * (x[0] * y[0]).sqrt())
+            .max(self.order as f64)
+            .max(1.0)
     }
 
     /// The ring kernels (G_n, H_n) times r_y: per unit meridian length at y.
@@ -63,7 +77,14 @@ impl RingKernel {
 
     /// ∫ from `start` to π of the point kernel dφ, on panels growing geometrically from
     /// `width` and no longer than [`Self::longest_panel`].
-    fn over_phi(&self, x: [f64; 2], y: [f64; 2], normal: [f64; 2], start: f64, width: f64) -> (Complex64, Complex64) {
+    fn over_phi(
+        &self,
+        x: [f64; 2],
+        y: [f64; 2],
+        normal: [f64; 2],
+        start: f64,
+        width: f64,
+    ) -> (Complex64, Complex64) {
         let longest = self.longest_panel(x, y);
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
         let mut a = start;
@@ -85,7 +106,13 @@ impl RingKernel {
 
     /// (∫ G_n r_y dl, ∫ H_n r_y dl) over the meridian segment a–b from x, bisected until
     /// each piece is no longer than its distance from x.
-    pub(crate) fn element(&self, x: [f64; 2], a: [f64; 2], b: [f64; 2], depth: usize) -> (Complex64, Complex64) {
+    pub(crate) fn element(
+        &self,
+        x: [f64; 2],
+        a: [f64; 2],
+        b: [f64; 2],
+        depth: usize,
+    ) -> (Complex64, Complex64) {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         if distance_to_segment(x, a, b) < length && depth < 24 {
             let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
@@ -93,9 +120,19 @@ impl RingKernel {
             let (g2, h2) = self.element(x, m, b, depth + 1);
             return (g1 + g2, h1 + h2);
         }
-        let normal = Element { start: a, end: b, arc_length: 0.0 }.normal();
+        let normal = Element {
+            start: a,
+            end: b,
+            arc_length: 0.0,
+        }
+        .normal();
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-        for (t, w) in self.meridian_rule.nodes.iter().zip(&self.meridian_rule.weights) {
+        for (t, w) in self
+            .meridian_rule
+            .nodes
+            .iter()
+            .zip(&self.meridian_rule.weights)
+        {
             let y = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
             let (gi, hi) = self.ring(x, y, normal);
             g += gi * (w * length);
@@ -111,7 +148,10 @@ impl RingKernel {
         let x = element.midpoint();
         let normal = element.normal();
         let length = element.length();
-        let tangent = [(element.end[0] - element.start[0]) / length, (element.end[1] - element.start[1]) / length];
+        let tangent = [
+            (element.end[0] - element.start[0]) / length,
+            (element.end[1] - element.start[1]) / length,
+        ];
         let along = |t: f64| [x[0] + t * tangent[0], x[1] + t * tangent[1]];
         let phi0 = (length / x[0]).min(std::f64::consts::PI);
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
@@ -165,6 +205,10 @@ mod tests {
         let elliptic_k = std::f64::consts::PI / (2.0 * a);
         let expected = 4.0 * elliptic_k / (4.0 * std::f64::consts::PI * q.sqrt()) * y[0];
         // The φ panels resolve the peak: ~1e-12 relative.
-        assert!((g.re - expected).abs() < 1e-10 * expected, "{} vs {expected}", g.re);
+        assert!(
+            (g.re - expected).abs() < 1e-10 * expected,
+            "{} vs {expected}",
+            g.re
+        );
     }
 }

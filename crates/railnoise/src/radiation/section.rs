@@ -26,19 +26,28 @@ impl Section {
         }
         if vertices.len() < 3 {
             return Err(Error::RadiatingBoundary {
-                reason: format!("a section needs at least 3 vertices, got {}", vertices.len()),
+                reason: format!(
+                    "a section needs at least 3 vertices, got {}",
+                    vertices.len()
+                ),
             });
         }
         check_edges(&vertices, true, "section")?;
         let twice_area = twice_signed_area(&vertices);
         if twice_area == 0.0 || !twice_area.is_finite() {
-            return Err(Error::RadiatingBoundary { reason: "the section encloses no area".into() });
+            return Err(Error::RadiatingBoundary {
+                reason: "the section encloses no area".into(),
+            });
         }
         if twice_area < 0.0 {
             vertices.reverse();
         }
         let perimeter = *arc_lengths(&vertices, true).last().expect("edges");
-        Ok(Section { vertices, perimeter, area: 0.5 * twice_area.abs() })
+        Ok(Section {
+            vertices,
+            perimeter,
+            area: 0.5 * twice_area.abs(),
+        })
     }
 
     /// The vertices, counter-clockwise [m].
@@ -58,7 +67,10 @@ impl Section {
 
     /// The lowest z of the section [m].
     pub fn lowest(&self) -> f64 {
-        self.vertices.iter().map(|v| v[1]).fold(f64::INFINITY, f64::min)
+        self.vertices
+            .iter()
+            .map(|v| v[1])
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The high-frequency limit of the rigid-body efficiency for motion along the unit vector
@@ -68,7 +80,11 @@ impl Section {
         let n = self.vertices.len();
         let sum: f64 = (0..n)
             .map(|i| {
-                let e = Element { start: self.vertices[i], end: self.vertices[(i + 1) % n], arc_length: 0.0 };
+                let e = Element {
+                    start: self.vertices[i],
+                    end: self.vertices[(i + 1) % n],
+                    arc_length: 0.0,
+                };
                 let normal = e.normal();
                 (normal[0] * direction[0] + normal[1] * direction[1]).powi(2) * e.length()
             })
@@ -83,7 +99,8 @@ mod tests {
 
     #[test]
     fn a_clockwise_square_is_turned_round_and_measured() {
-        let section = Section::new(&[[0.0, 0.0], [0.0, 2.0], [1.0, 2.0], [1.0, 0.0], [0.0, 0.0]]).unwrap();
+        let section =
+            Section::new(&[[0.0, 0.0], [0.0, 2.0], [1.0, 2.0], [1.0, 0.0], [0.0, 0.0]]).unwrap();
         assert_eq!(section.vertices().len(), 4);
         assert_eq!(section.perimeter(), 6.0);
         assert_eq!(section.area(), 2.0);

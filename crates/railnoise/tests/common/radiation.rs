@@ -9,7 +9,9 @@ pub fn uic60_outline() -> Vec<[f64; 2]> {
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with('y'))
         .map(|l| {
-            let mut cells = l.split(',').map(|c| c.trim().parse::<f64>().expect("number"));
+            let mut cells = l
+                .split(',')
+                .map(|c| c.trim().parse::<f64>().expect("number"));
             [cells.next().expect("y"), cells.next().expect("z")]
         })
         .collect()
