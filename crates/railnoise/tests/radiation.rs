@@ -484,3 +484,36 @@ fn the_chief_rows_remove_the_irregular_frequencies() {
         "plain {plain}, CHIEF {chief}"
     );
 }
+
+#[test]
+fn vertex_velocities_split_into_axial_and_radial_parts() {
+    // A sphere translating along its axis: [axial, radial] = [1, 0] at every meridian vertex,
+    // order 0, so v_n = n_z = cos Θ (degree 1); across the axis: [0, 1] at order 1 (the
+    // radial amplitude of a lateral translation), v_n = n_r = sin Θ. Both radiate σ₁.
+    let (radius, medium, ka) = (0.5, Medium::air(), 1.0);
+    let points = sphere_meridian(radius, 720);
+    let meridian = Meridian::new(&points).unwrap();
+    let frequency = frequency_of(ka, radius, &medium);
+    let exact = sphere_efficiency(1, ka);
+    let options = AxisymmetricOptions::default();
+    let one = Complex64::new(1.0, 0.0);
+    let zero = Complex64::new(0.0, 0.0);
+
+    let axial = RingRadiator::new(&meridian, 0, frequency, &medium, &options).unwrap();
+    let along = axial.modal(&vec![[one, zero]; points.len()]).unwrap();
+    assert!(relative(along.efficiency, exact).abs() < 0.01, "{along:?}");
+    assert_eq!(
+        (along.power_axial, along.efficiency_axial),
+        (along.power, along.efficiency)
+    );
+    assert_eq!((along.power_radial, along.efficiency_radial), (0.0, 0.0));
+
+    let lateral = RingRadiator::new(&meridian, 1, frequency, &medium, &options).unwrap();
+    let across = lateral.modal(&vec![[zero, one]; points.len()]).unwrap();
+    assert!(
+        relative(across.efficiency, exact).abs() < 0.01,
+        "{across:?}"
+    );
+    assert_eq!(across.power_radial, across.power);
+    assert_eq!(across.power_axial, 0.0);
+}
