@@ -5,7 +5,6 @@
 //! ½ p(x) = ∫ [p H_n − (∂p/∂n) G_n] r_y dl_y with the ring kernels of [`super::ring_kernel`],
 //! CHIEF rows at interior points off the axis, least squares, ∂p/∂n = −iωρ₀ v_n.
 
-use faer::linalg::solvers::{ColPivQr, SolveLstsq};
 use faer::Mat;
 use num_complex::Complex64;
 
@@ -13,6 +12,7 @@ use super::boundary::{
     arc_lengths, check_edges, element_size, interior_points, interpolate, mesh, twice_signed_area,
     Element,
 };
+use super::collocation::Collocation;
 use super::quadrature::GaussRule;
 use super::ring_kernel::RingKernel;
 use super::special::bessel_j;
@@ -143,8 +143,8 @@ pub struct RingRadiator {
     frequency: f64,
     k: f64,
     medium: Medium,
-    single: Mat<Complex64>,
-    system: ColPivQr<Complex64>,
+    /// The collocation and CHIEF rows, factored.
+    system: Collocation,
 }
 
 /// Pressure and normal velocity on the elements of a body of revolution, both ∝ cos nθ.
@@ -211,7 +211,7 @@ impl RingRadiator {
             .chain(chief.iter().copied())
             .collect();
         let mut single = Mat::<Complex64>::zeros(rows.len(), elements.len());
-        let mut system = Mat::<Complex64>::zeros(rows.len(), elements.len());
+        let mut double = Mat::<Complex64>::zeros(rows.len(), elements.len());
         for (i, &x) in rows.iter().enumerate() {
             for (j, e) in elements.iter().enumerate() {
                 let (g, h) = if i == j {
@@ -220,11 +220,7 @@ impl RingRadiator {
                     kernel.element(x, e.start, e.end, 0)
                 };
                 single[(i, j)] = g;
-                system[(i, j)] = if i == j {
-                    Complex64::new(0.5, 0.0) - h
-                } else {
-                    -h
-                };
+                double[(i, j)] = h;
             }
         }
         Ok(RingRadiator {
@@ -234,8 +230,7 @@ impl RingRadiator {
             frequency,
             k,
             medium: *medium,
-            single,
-            system: system.col_piv_qr(),
+            system: Collocation::new(single, &double),
         })
     }
 
@@ -271,26 +266,10 @@ impl RingRadiator {
             self.elements.len(),
             "one velocity per element"
         );
-        let flux = Complex64::new(
-            0.0,
-            -std::f64::consts::TAU * self.frequency * self.medium.density,
-        );
-        let rhs = Mat::<Complex64>::from_fn(self.single.nrows(), 1, |i, _| {
-            -(0..normal_velocity.len())
-                .map(|j| self.single[(i, j)] * flux * normal_velocity[j])
-                .sum::<Complex64>()
-        });
-        let solution = self.system.solve_lstsq(&rhs);
-        let pressure: Vec<Complex64> = (0..self.elements.len()).map(|j| solution[(j, 0)]).collect();
-        if pressure
-            .iter()
-            .any(|p| !(p.re.is_finite() && p.im.is_finite()))
-        {
-            return Err(Error::BoundaryElementSolve {
-                frequency_hz: self.frequency,
-                elements: self.elements.len(),
-            });
-        }
+        let omega = std::f64::consts::TAU * self.frequency;
+        let pressure = self
+            .system
+            .solve(normal_velocity, omega, self.medium.density)?;
         Ok(RingField {
             radiator: self,
             pressure,

@@ -29,6 +29,7 @@
 
 mod axisymmetric;
 mod boundary;
+mod collocation;
 mod exact;
 mod medium;
 mod piston;

@@ -6,11 +6,11 @@
 //! 0 = ∫ [p ∂G/∂n_y − G ∂p/∂n_y] ds_y, solved together in the least-squares sense. The
 //! boundary condition is ∂p/∂n = −iωρ₀ v_n.
 
-use faer::linalg::solvers::{ColPivQr, SolveLstsq};
 use faer::Mat;
 use num_complex::Complex64;
 
 use super::boundary::{element_size, interior_points, mesh, Element};
+use super::collocation::Collocation;
 use super::quadrature::GaussRule;
 use super::special::{hankel2_0, hankel2_1};
 use super::{Medium, Section};
@@ -61,10 +61,8 @@ pub struct PlaneRadiator {
     /// The 2D wavenumber k (k_eff when a wave travels along the body) [rad/m].
     k: f64,
     medium: Medium,
-    /// ∫ G over element j seen from collocation or CHIEF point i.
-    single: Mat<Complex64>,
-    /// (½ δ_ij − ∫ ∂G/∂n_y) on the collocation rows, −∫ ∂G/∂n_y on the CHIEF rows, factored.
-    system: ColPivQr<Complex64>,
+    /// The collocation and CHIEF rows, factored.
+    system: Collocation,
 }
 
 /// A pressure and velocity distribution on a section's elements.
@@ -155,10 +153,6 @@ impl PlaneRadiator {
             .chain(chief.iter().copied())
             .collect();
         let (single, double) = kernel.matrices(&rows, &elements);
-        let system = Mat::<Complex64>::from_fn(rows.len(), elements.len(), |i, j| {
-            let free = if i == j { 0.5 } else { 0.0 };
-            Complex64::new(free, 0.0) - double[(i, j)]
-        });
         Ok(PlaneRadiator {
             elements,
             perimeter: section.perimeter(),
@@ -166,8 +160,7 @@ impl PlaneRadiator {
             frequency,
             k,
             medium: *medium,
-            single,
-            system: system.col_piv_qr(),
+            system: Collocation::new(single, &double),
         })
     }
 
@@ -196,27 +189,9 @@ impl PlaneRadiator {
             "one velocity per element"
         );
         let omega = std::f64::consts::TAU * self.frequency;
-        // ∂p/∂n = −iωρ₀ v_n; the right-hand side is −∫ G ∂p/∂n.
-        let flux: Vec<Complex64> = normal_velocity
-            .iter()
-            .map(|v| Complex64::new(0.0, -omega * self.medium.density) * v)
-            .collect();
-        let rhs = Mat::<Complex64>::from_fn(self.single.nrows(), 1, |i, _| {
-            -(0..flux.len())
-                .map(|j| self.single[(i, j)] * flux[j])
-                .sum::<Complex64>()
-        });
-        let solution = self.system.solve_lstsq(&rhs);
-        let pressure: Vec<Complex64> = (0..self.elements.len()).map(|j| solution[(j, 0)]).collect();
-        if pressure
-            .iter()
-            .any(|p| !(p.re.is_finite() && p.im.is_finite()))
-        {
-            return Err(Error::BoundaryElementSolve {
-                frequency_hz: self.frequency,
-                elements: self.elements.len(),
-            });
-        }
+        let pressure = self
+            .system
+            .solve(normal_velocity, omega, self.medium.density)?;
         Ok(PlaneField {
             radiator: self,
             pressure,
