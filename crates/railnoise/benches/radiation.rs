@@ -54,3 +54,23 @@ fn uic60_10_khz(bencher: Bencher) {
         rigid_body_efficiencies(divan::black_box(&section), &[10_000.0], &medium, &options).unwrap()
     });
 }
+
+/// A body of revolution the size of a wheel (a sphere of radius 0.46 m, meridian 1.45 m) at
+/// 2 kHz, order 2: the matrix of one order at one band (10 elements per wavelength).
+#[divan::bench(sample_count = 3)]
+fn wheel_sized_ring_2_khz(bencher: Bencher) {
+    use railnoise::radiation::{AxisymmetricOptions, Meridian, RingRadiator};
+    let radius = 0.46;
+    let points: Vec<[f64; 2]> = (0..=360)
+        .map(|i| {
+            let polar = std::f64::consts::PI * (1.0 - f64::from(i) / 360.0);
+            let r = radius * polar.sin();
+            [if r < 1e-12 { 0.0 } else { r }, radius * polar.cos()]
+        })
+        .collect();
+    let meridian = Meridian::new(&points).expect("sphere meridian");
+    let (medium, options) = (Medium::air(), AxisymmetricOptions::default());
+    bencher.bench(|| {
+        RingRadiator::new(divan::black_box(&meridian), 2, 2000.0, &medium, &options).unwrap()
+    });
+}

@@ -2,7 +2,7 @@
 //! the element midpoints, then the CHIEF rows, solved by least squares.
 
 use faer::linalg::solvers::{ColPivQr, SolveLstsq};
-use faer::Mat;
+use faer::{Col, Mat};
 use num_complex::Complex64;
 
 use crate::error::{Error, Result};
@@ -25,10 +25,9 @@ impl Collocation {
             let free = if i == j { 0.5 } else { 0.0 };
             Complex64::new(free, 0.0) - double[(i, j)]
         });
-        Collocation {
-            single,
-            system: system.col_piv_qr(),
-        }
+        let system = system.col_piv_qr();
+        clear_simd_upper_state();
+        Collocation { single, system }
     }
 
     /// The surface pressure for the normal velocity of each element [m/s] at angular
@@ -52,6 +51,7 @@ impl Collocation {
                 * flux
         });
         let solution = self.system.solve_lstsq(&rhs);
+        clear_simd_upper_state();
         let pressure: Vec<Complex64> = (0..normal_velocity.len())
             .map(|j| solution[(j, 0)])
             .collect();
@@ -67,4 +67,16 @@ impl Collocation {
             })
         }
     }
+}
+
+/// Leaves the upper halves of the vector registers clean after a faer factorisation or solve.
+///
+/// faer 0.24's x86 matrix-multiply kernels (`private-gemm-x86`, hand-written assembly on the
+/// 512-bit registers) return without `vzeroupper`. Until the upper state is cleared, every
+/// legacy-SSE instruction of the code that follows pays a transition penalty: the element
+/// integrals after a factorisation ran 12 times slower (4 s instead of 0.33 s for an
+/// 85-element meridian). A small reduction that faer dispatches to its AVX code path ends with
+/// `vzeroupper`, which clears the state, without unsafe code of ours.
+fn clear_simd_upper_state() {
+    std::hint::black_box(Col::<f64>::from_fn(64, |i| i as f64).norm_l2());
 }
