@@ -11,7 +11,7 @@ use num_complex::Complex64;
 
 use super::boundary::{element_size, interior_points, mesh, Element};
 use super::collocation::Collocation;
-use super::quadrature::GaussRule;
+use super::quadrature::{ElementRules, GaussRule};
 use super::special::{hankel2_0, hankel2_1};
 use super::{Medium, Section};
 use crate::error::{Allowed, Error, Result};
@@ -381,21 +381,15 @@ impl Kernel {
     ) -> (Mat<Complex64>, Mat<Complex64>) {
         let mut single = Mat::<Complex64>::zeros(rows.len(), elements.len());
         let mut double = Mat::<Complex64>::zeros(rows.len(), elements.len());
-        let rules = Rules {
-            regular: GaussRule::new(6),
-            log: GaussRule::new(16),
-        };
+        let (rules, log) = (ElementRules::new(), GaussRule::new(16));
         for (i, &x) in rows.iter().enumerate() {
             for (j, e) in elements.iter().enumerate() {
                 let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
                 for (image, (a, b)) in self.images(e).enumerate() {
                     let (gi, hi) = if i == j && image == 0 {
-                        (
-                            self.self_single(e.length(), &rules.log),
-                            Complex64::new(0.0, 0.0),
-                        )
+                        (self.self_single(e.length(), &log), Complex64::new(0.0, 0.0))
                     } else {
-                        self.element(x, a, b, &rules.regular, 0)
+                        self.element(x, a, b, &rules, 0)
                     };
                     g += gi;
                     h += hi;
@@ -407,24 +401,23 @@ impl Kernel {
         (single, double)
     }
 
-    /// (∫ G ds, ∫ ∂G/∂n_y ds) over the segment a–b from x, bisected until each piece is no
-    /// longer than its distance from x (so that 6 Gauss points reach ~1e-8 relative).
+    /// (∫ G ds, ∫ ∂G/∂n_y ds) over the segment a–b from x, bisected as [`ElementRules`] asks.
     fn element(
         &self,
         x: [f64; 2],
         a: [f64; 2],
         b: [f64; 2],
-        rule: &GaussRule,
+        rules: &ElementRules,
         depth: usize,
     ) -> (Complex64, Complex64) {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         let distance = super::boundary::distance_to_segment(x, a, b);
-        if distance < length && depth < 24 {
+        let Some(rule) = rules.choose(distance, length, depth) else {
             let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-            let (g1, h1) = self.element(x, a, m, rule, depth + 1);
-            let (g2, h2) = self.element(x, m, b, rule, depth + 1);
+            let (g1, h1) = self.element(x, a, m, rules, depth + 1);
+            let (g2, h2) = self.element(x, m, b, rules, depth + 1);
             return (g1 + g2, h1 + h2);
-        }
+        };
         let normal = normal_of(a, b);
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
         for (t, w) in rule.nodes.iter().zip(&rule.weights) {
@@ -461,10 +454,4 @@ impl Kernel {
             .sum();
         exact + rest * length
     }
-}
-
-/// The quadrature rules of the element integrals.
-struct Rules {
-    regular: GaussRule,
-    log: GaussRule,
 }

@@ -35,6 +35,41 @@ impl GaussRule {
     }
 }
 
+/// The rules for a straight element (or a piece of one) seen from a point at `distance`: 3
+/// points from three lengths away, 6 from one length, and closer than that the piece is
+/// bisected. For a kernel analytic off the point (1/R, log R, e^{−ikR}) the Gauss error falls
+/// as ρ^{−2n}, ρ the Bernstein-ellipse parameter of the point: ρ ≥ 12 at three lengths
+/// (3 points: ~3e-7 relative), ρ ≥ 4.2 at one length (6 points: ~3e-8).
+#[derive(Debug, Clone)]
+pub(crate) struct ElementRules {
+    near: GaussRule,
+    far: GaussRule,
+}
+
+impl ElementRules {
+    /// Bisections allowed before the near rule is used anyway (a point on the element).
+    const DEPTH: usize = 24;
+
+    pub(crate) fn new() -> ElementRules {
+        ElementRules {
+            near: GaussRule::new(6),
+            far: GaussRule::new(3),
+        }
+    }
+
+    /// The rule for a piece of `length` at `distance` after `depth` bisections, or `None`
+    /// when it must be bisected.
+    pub(crate) fn choose(&self, distance: f64, length: f64, depth: usize) -> Option<&GaussRule> {
+        if distance >= 3.0 * length {
+            Some(&self.far)
+        } else if distance >= length || depth >= Self::DEPTH {
+            Some(&self.near)
+        } else {
+            None
+        }
+    }
+}
+
 /// P_n(x) and P_n′(x) by the three-term recurrence.
 fn legendre(n: usize, x: f64) -> (f64, f64) {
     let (mut p0, mut p1) = (1.0, x);

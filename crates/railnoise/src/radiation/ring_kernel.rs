@@ -17,7 +17,7 @@
 use num_complex::Complex64;
 
 use super::boundary::{distance_to_segment, Element};
-use super::quadrature::GaussRule;
+use super::quadrature::{ElementRules, GaussRule};
 
 /// 1/(4π).
 const QUARTER_PI_INV: f64 = 1.0 / (4.0 * std::f64::consts::PI);
@@ -28,7 +28,7 @@ pub(crate) struct RingKernel {
     k: f64,
     order: usize,
     rule: GaussRule,
-    meridian_rule: GaussRule,
+    element_rules: ElementRules,
 }
 
 impl RingKernel {
@@ -37,7 +37,7 @@ impl RingKernel {
             k,
             order,
             rule: GaussRule::new(8),
-            meridian_rule: GaussRule::new(6),
+            element_rules: ElementRules::new(),
         }
     }
 
@@ -60,9 +60,11 @@ impl RingKernel {
         (g, h)
     }
 
-    /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ [rad].
+    /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ [rad]: 5
+    /// radians of either per 8-point panel, where the Gauss error of e^{iΔt} is
+    /// Δ¹⁶ (8!)⁴/(17 (16!)³) ≈ 3e-12.
     fn longest_panel(&self, x: [f64; 2], y: [f64; 2]) -> f64 {
-        2.5 / (self.k * (x[0] * y[0]).sqrt())
+        5.0 / (self.k * (x[0] * y[0]).sqrt())
             .max(self.order as f64)
             .max(1.0)
     }
@@ -104,8 +106,8 @@ impl RingKernel {
         (g, h)
     }
 
-    /// (∫ G_n r_y dl, ∫ H_n r_y dl) over the meridian segment a–b from x, bisected until
-    /// each piece is no longer than its distance from x.
+    /// (∫ G_n r_y dl, ∫ H_n r_y dl) over the meridian segment a–b from x, bisected as
+    /// [`ElementRules`] asks.
     pub(crate) fn element(
         &self,
         x: [f64; 2],
@@ -114,12 +116,15 @@ impl RingKernel {
         depth: usize,
     ) -> (Complex64, Complex64) {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
-        if distance_to_segment(x, a, b) < length && depth < 24 {
+        let Some(rule) = self
+            .element_rules
+            .choose(distance_to_segment(x, a, b), length, depth)
+        else {
             let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
             let (g1, h1) = self.element(x, a, m, depth + 1);
             let (g2, h2) = self.element(x, m, b, depth + 1);
             return (g1 + g2, h1 + h2);
-        }
+        };
         let normal = Element {
             start: a,
             end: b,
@@ -127,12 +132,7 @@ impl RingKernel {
         }
         .normal();
         let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-        for (t, w) in self
-            .meridian_rule
-            .nodes
-            .iter()
-            .zip(&self.meridian_rule.weights)
-        {
+        for (t, w) in rule.nodes.iter().zip(&rule.weights) {
             let y = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
             let (gi, hi) = self.ring(x, y, normal);
             g += gi * (w * length);
