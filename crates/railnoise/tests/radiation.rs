@@ -517,3 +517,66 @@ fn vertex_velocities_split_into_axial_and_radial_parts() {
     assert_eq!(across.power_radial, across.power);
     assert_eq!(across.power_axial, 0.0);
 }
+
+#[test]
+fn a_ring_shaped_body_conserves_energy() {
+    // A torus (a closed meridian loop off the axis, as a wheel with its bore): no closed form,
+    // but the surface and far-field powers must agree, at every order, for a pulsation and
+    // for an axial translation.
+    let medium = Medium::air();
+    let (centre, tube) = (0.3, 0.08);
+    let loop_points: Vec<[f64; 2]> = circle(tube, 400)
+        .iter()
+        .map(|p| [centre + p[0], p[1]])
+        .collect();
+    let meridian = Meridian::new(&loop_points).unwrap();
+    for order in [0, 2] {
+        for frequency in [300.0, 1500.0] {
+            let radiator = RingRadiator::new(
+                &meridian,
+                order,
+                frequency,
+                &medium,
+                &AxisymmetricOptions::default(),
+            )
+            .unwrap();
+            for axial in [false, true] {
+                let velocity: Vec<Complex64> = radiator
+                    .elements()
+                    .iter()
+                    .map(|e| Complex64::new(if axial { e.normal()[1] } else { 1.0 }, 0.0))
+                    .collect();
+                let field = radiator.solve(&velocity).unwrap();
+                let energy = relative(field.far_field_power(), field.power());
+                eprintln!(
+                    "torus n = {order} {frequency} Hz axial {axial}: σ {:.4}, far field {:+.3} %",
+                    field.efficiency(),
+                    100.0 * energy
+                );
+                assert!(
+                    energy.abs() < ENERGY,
+                    "n = {order}, {frequency} Hz: {energy}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn unusable_boundaries_are_refused_with_their_reason() {
+    // A meridian that leaves the axis and does not come back is neither open nor a loop.
+    assert!(Meridian::new(&[[0.0, 0.0], [1.0, 0.0]]).is_err());
+    assert!(Meridian::new(&[[0.0, 0.0], [-1.0, 0.5], [0.0, 1.0]]).is_err());
+    assert!(Meridian::new(&[[0.0, 0.0], [0.0, 0.5], [1.0, 0.5], [0.0, 1.0]]).is_err());
+    let section = Section::new(&circle(0.1, 100)).unwrap();
+    let above = PlaneOptions {
+        ground: Some(0.0),
+        ..PlaneOptions::default()
+    };
+    assert!(PlaneRadiator::new(&section, 100.0, &Medium::air(), &above).is_err());
+    let coarse = PlaneOptions {
+        elements_per_wavelength: 2.0,
+        ..PlaneOptions::default()
+    };
+    assert!(PlaneRadiator::new(&section, 100.0, &Medium::air(), &coarse).is_err());
+}
