@@ -55,11 +55,8 @@ fn uic60_10_khz(bencher: Bencher) {
     });
 }
 
-/// A body of revolution the size of a wheel (a sphere of radius 0.46 m, meridian 1.45 m) at
-/// 2 kHz, order 2: the matrix of one order at one band (10 elements per wavelength).
-#[divan::bench(sample_count = 3)]
-fn wheel_sized_ring_2_khz(bencher: Bencher) {
-    use railnoise::radiation::{AxisymmetricOptions, Meridian, RingRadiator};
+/// A body of revolution the size of a wheel: a sphere of radius 0.46 m (meridian 1.45 m).
+fn wheel_sized_meridian() -> railnoise::radiation::Meridian {
     let radius = 0.46;
     let points: Vec<[f64; 2]> = (0..=360)
         .map(|i| {
@@ -68,9 +65,36 @@ fn wheel_sized_ring_2_khz(bencher: Bencher) {
             [if r < 1e-12 { 0.0 } else { r }, radius * polar.cos()]
         })
         .collect();
-    let meridian = Meridian::new(&points).expect("sphere meridian");
+    railnoise::radiation::Meridian::new(&points).expect("sphere meridian")
+}
+
+/// The wheel-sized meridian at 2 kHz, order 2: the matrix of one order at one band (10
+/// elements per wavelength, 85 elements).
+#[divan::bench(sample_count = 3)]
+fn wheel_sized_ring_2_khz(bencher: Bencher) {
+    use railnoise::radiation::{AxisymmetricOptions, RingRadiator};
+    let meridian = wheel_sized_meridian();
     let (medium, options) = (Medium::air(), AxisymmetricOptions::default());
     bencher.bench(|| {
         RingRadiator::new(divan::black_box(&meridian), 2, 2000.0, &medium, &options).unwrap()
+    });
+}
+
+/// The same at orders 0 to 10 together (one set of φ samples for all eleven).
+#[divan::bench(sample_count = 3)]
+fn wheel_sized_orders_0_to_10_2_khz(bencher: Bencher) {
+    use railnoise::radiation::{AxisymmetricOptions, RingRadiator};
+    let meridian = wheel_sized_meridian();
+    let (medium, options) = (Medium::air(), AxisymmetricOptions::default());
+    let orders: Vec<usize> = (0..=10).collect();
+    bencher.bench(|| {
+        RingRadiator::orders(
+            divan::black_box(&meridian),
+            &orders,
+            2000.0,
+            &medium,
+            &options,
+        )
+        .unwrap()
     });
 }

@@ -160,7 +160,8 @@ fn sphere_harmonics_match_the_closed_form_within_1_percent() {
     // Issue 10: degree 0 → 0.2000, 0.5000, 0.8000 and degree 1 → 0.0154, 0.2000, 0.8000 at
     // ka = 0.5, 1, 2; degree 2 as the formula; all within 1 % also at ka = π, the first
     // irregular frequency (j₀(ka) = 0) of the plain equation for order 0. Each degree is
-    // solved at every circumferential order m ≤ l: the ring kernels of orders 0, 1, 2.
+    // solved at every circumferential order m ≤ l: the ring kernels of orders 0, 1, 2,
+    // computed together.
     let (radius, medium) = (0.5, Medium::air());
     let meridian = Meridian::new(&sphere_meridian(radius, 720)).unwrap();
     let options = AxisymmetricOptions::default();
@@ -171,9 +172,9 @@ fn sphere_harmonics_match_the_closed_form_within_1_percent() {
         .enumerate()
     {
         let frequency = frequency_of(ka, radius, &medium);
-        for order in 0..=2 {
-            let radiator =
-                RingRadiator::new(&meridian, order, frequency, &medium, &options).unwrap();
+        let radiators =
+            RingRadiator::orders(&meridian, &[0, 1, 2], frequency, &medium, &options).unwrap();
+        for (order, radiator) in radiators.iter().enumerate() {
             for degree in order..=2 {
                 let exact = sphere_efficiency(degree, ka);
                 // The issue's 4 digits are the formula rounded (degrees 0 and 1, ka < π).

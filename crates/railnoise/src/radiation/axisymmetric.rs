@@ -190,6 +190,25 @@ impl RingRadiator {
         medium: &Medium,
         options: &AxisymmetricOptions,
     ) -> Result<RingRadiator> {
+        let mut one = RingRadiator::orders(meridian, &[order], frequency, medium, options)?;
+        Ok(one.remove(0))
+    }
+
+    /// The systems of several circumferential orders on one mesh, their kernels from one set
+    /// of φ samples (cheaper than each order alone by about the number of orders).
+    ///
+    /// # Errors
+    /// As [`RingRadiator::new`].
+    ///
+    /// # Panics
+    /// When `orders` is empty or not strictly ascending.
+    pub fn orders(
+        meridian: &Meridian,
+        orders: &[usize],
+        frequency: f64,
+        medium: &Medium,
+        options: &AxisymmetricOptions,
+    ) -> Result<Vec<RingRadiator>> {
         medium.validate()?;
         require_positive("frequency", frequency, Unit::HZ)?;
         let k = medium.wavenumber(frequency);
@@ -202,36 +221,45 @@ impl RingRadiator {
         let elements = mesh(&meridian.vertices, meridian.closed, size);
         // Every order but 0 vanishes on the axis, where a CHIEF row would be empty.
         let r_max = meridian.vertices.iter().map(|p| p[0]).fold(0.0, f64::max);
-        let min_r = if order == 0 { 0.0 } else { 0.1 * r_max };
+        let min_r = if orders == [0] { 0.0 } else { 0.1 * r_max };
         let chief = interior_points(&meridian.vertices, &elements, options.chief_points, min_r);
-        let kernel = RingKernel::new(k, order);
+        let kernel = RingKernel::new(k, orders);
         let rows: Vec<[f64; 2]> = elements
             .iter()
             .map(Element::midpoint)
             .chain(chief.iter().copied())
             .collect();
-        let mut single = Mat::<Complex64>::zeros(rows.len(), elements.len());
-        let mut double = Mat::<Complex64>::zeros(rows.len(), elements.len());
+        let zeros = || Mat::<Complex64>::zeros(rows.len(), elements.len());
+        let mut single: Vec<Mat<Complex64>> = orders.iter().map(|_| zeros()).collect();
+        let mut double: Vec<Mat<Complex64>> = orders.iter().map(|_| zeros()).collect();
+        let mut pairs = vec![[Complex64::new(0.0, 0.0); 2]; kernel.len()];
         for (i, &x) in rows.iter().enumerate() {
             for (j, e) in elements.iter().enumerate() {
-                let (g, h) = if i == j {
-                    kernel.self_element(e)
+                pairs.fill([Complex64::new(0.0, 0.0); 2]);
+                if i == j {
+                    kernel.self_element(&mut pairs, e);
                 } else {
-                    kernel.element(x, e.start, e.end, 0)
-                };
-                single[(i, j)] = g;
-                double[(i, j)] = h;
+                    kernel.element(&mut pairs, x, e.start, e.end, 0);
+                }
+                for (o, pair) in pairs.iter().enumerate() {
+                    single[o][(i, j)] = pair[0];
+                    double[o][(i, j)] = pair[1];
+                }
             }
         }
-        Ok(RingRadiator {
-            meridian: meridian.clone(),
-            elements,
-            order,
-            frequency,
-            k,
-            medium: *medium,
-            system: Collocation::new(single, &double),
-        })
+        Ok(orders
+            .iter()
+            .zip(single.into_iter().zip(&double))
+            .map(|(&order, (single, double))| RingRadiator {
+                meridian: meridian.clone(),
+                elements: elements.clone(),
+                order,
+                frequency,
+                k,
+                medium: *medium,
+                system: Collocation::new(single, double),
+            })
+            .collect())
     }
 
     /// The elements of the mesh (points `[r, z]`, normals `[n_r, n_z]`).

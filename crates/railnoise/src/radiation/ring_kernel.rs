@@ -22,108 +22,143 @@ use super::quadrature::{ElementRules, GaussRule};
 /// 1/(4π).
 const QUARTER_PI_INV: f64 = 1.0 / (4.0 * std::f64::consts::PI);
 
-/// The ring kernels of circumferential order `order` at wavenumber `k`.
+/// (single, double) layer integrals of one circumferential order.
+pub(crate) type Pair = [Complex64; 2];
+
+/// The ring kernels of several circumferential orders at wavenumber `k`, from one set of φ
+/// samples: the point kernel (its exponential the costly part) is shared, and cos nφ of every
+/// order follows from cos φ by the Chebyshev recurrence.
 #[derive(Debug, Clone)]
 pub(crate) struct RingKernel {
     k: f64,
-    order: usize,
+    /// The orders, ascending and distinct.
+    orders: Vec<usize>,
     rule: GaussRule,
     element_rules: ElementRules,
 }
 
 impl RingKernel {
-    pub(crate) fn new(k: f64, order: usize) -> RingKernel {
+    /// # Panics
+    /// When `orders` is empty or not strictly ascending.
+    pub(crate) fn new(k: f64, orders: &[usize]) -> RingKernel {
+        assert!(
+            !orders.is_empty() && orders.windows(2).all(|w| w[0] < w[1]),
+            "ascending orders"
+        );
         RingKernel {
             k,
-            order,
+            orders: orders.to_vec(),
             rule: GaussRule::new(8),
             element_rules: ElementRules::new(),
         }
     }
 
-    /// (g cos nφ, ∂g/∂n_y cos nφ) at x from the point of the ring at y with normal `normal`
-    /// and angle φ, given s = sin²(φ/2).
-    fn point(
-        &self,
-        x: [f64; 2],
-        y: [f64; 2],
-        normal: [f64; 2],
-        s: f64,
-        cos_n: f64,
-    ) -> (Complex64, Complex64) {
+    /// The number of orders.
+    pub(crate) fn len(&self) -> usize {
+        self.orders.len()
+    }
+
+    /// (g, ∂g/∂n_y) at x from the point of the ring at y with normal `normal` and angle φ,
+    /// given s = sin²(φ/2).
+    fn point(&self, x: [f64; 2], y: [f64; 2], normal: [f64; 2], s: f64) -> (Complex64, Complex64) {
         let (dr, dz) = (x[0] - y[0], x[1] - y[1]);
         let r = (dr * dr + dz * dz + 4.0 * x[0] * y[0] * s).sqrt();
-        let g = Complex64::from_polar(QUARTER_PI_INV / r, -self.k * r) * cos_n;
+        let g = Complex64::from_polar(QUARTER_PI_INV / r, -self.k * r);
         // r_x cos φ − r_y = (r_x − r_y) − 2 r_x sin²(φ/2), without cancellation near φ = 0.
         let projection = normal[0] * (dr - 2.0 * x[0] * s) + normal[1] * dz;
         let h = g * Complex64::new(1.0, self.k * r) * (projection / (r * r));
         (g, h)
     }
 
-    /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ [rad]: 5
-    /// radians of either per 8-point panel, where the Gauss error of e^{iΔt} is
-    /// Δ¹⁶ (8!)⁴/(17 (16!)³) ≈ 3e-12.
-    fn longest_panel(&self, x: [f64; 2], y: [f64; 2]) -> f64 {
-        5.0 / (self.k * (x[0] * y[0]).sqrt())
-            .max(self.order as f64)
-            .max(1.0)
+    /// Adds `weight` × (g, h) × cos nφ to each order's pair of `out`.
+    fn add(&self, out: &mut [Pair], phi: f64, g: Complex64, h: Complex64, weight: f64) {
+        let c1 = phi.cos();
+        let (mut previous, mut current) = (c1, 1.0); // cos(−φ), cos 0
+        let mut next_order = 0;
+        for (slot, &order) in out.iter_mut().zip(&self.orders) {
+            while next_order < order {
+                (previous, current) = (current, 2.0 * c1 * current - previous);
+                next_order += 1;
+            }
+            slot[0] += g * (current * weight);
+            slot[1] += h * (current * weight);
+        }
     }
 
-    /// The ring kernels (G_n, H_n) times r_y: per unit meridian length at y.
-    fn ring(&self, x: [f64; 2], y: [f64; 2], normal: [f64; 2]) -> (Complex64, Complex64) {
+    /// The point kernel at (φ, y) added to every order.
+    fn add_point(
+        &self,
+        out: &mut [Pair],
+        x: [f64; 2],
+        y: [f64; 2],
+        normal: [f64; 2],
+        phi: f64,
+        weight: f64,
+    ) {
+        let (g, h) = self.point(x, y, normal, (0.5 * phi).sin().powi(2));
+        self.add(out, phi, g, h, weight);
+    }
+
+    /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ of the
+    /// highest order [rad]: 5 radians of either per 8-point panel, where the Gauss error of
+    /// e^{iΔt} is Δ¹⁶ (8!)⁴/(17 (16!)³) ≈ 3e-12.
+    fn longest_panel(&self, x: [f64; 2], y: [f64; 2]) -> f64 {
+        let highest = *self.orders.last().expect("orders") as f64;
+        5.0 / (self.k * (x[0] * y[0]).sqrt()).max(highest).max(1.0)
+    }
+
+    /// Adds `weight` × the ring kernels (G_n, H_n) times r_y (per unit meridian length at y).
+    fn ring(&self, out: &mut [Pair], x: [f64; 2], y: [f64; 2], normal: [f64; 2], weight: f64) {
         let d = (x[0] - y[0]).hypot(x[1] - y[1]);
         let width = d / (x[0] * y[0]).sqrt().max(f64::MIN_POSITIVE);
-        let (g, h) = self.over_phi(x, y, normal, 0.0, width);
-        (g * (2.0 * y[0]), h * (2.0 * y[0]))
+        self.over_phi(out, x, y, normal, 0.0, width, 2.0 * y[0] * weight);
     }
 
-    /// ∫ from `start` to π of the point kernel dφ, on panels growing geometrically from
-    /// `width` and no longer than [`Self::longest_panel`].
+    /// Adds `weight` × ∫ from `start` to π of the point kernel dφ, on panels growing
+    /// geometrically from `width` and no longer than [`Self::longest_panel`].
+    #[allow(clippy::too_many_arguments)]
     fn over_phi(
         &self,
+        out: &mut [Pair],
         x: [f64; 2],
         y: [f64; 2],
         normal: [f64; 2],
         start: f64,
         width: f64,
-    ) -> (Complex64, Complex64) {
+        weight: f64,
+    ) {
         let longest = self.longest_panel(x, y);
-        let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
         let mut a = start;
         let mut step = width.max(1e-12).min(longest);
         while a < std::f64::consts::PI {
             let b = (a + step).min(std::f64::consts::PI);
             for (t, w) in self.rule.nodes.iter().zip(&self.rule.weights) {
-                let phi = a + t * (b - a);
-                let s = (0.5 * phi).sin().powi(2);
-                let (gi, hi) = self.point(x, y, normal, s, (self.order as f64 * phi).cos());
-                g += gi * (w * (b - a));
-                h += hi * (w * (b - a));
+                self.add_point(out, x, y, normal, a + t * (b - a), weight * w * (b - a));
             }
             a = b;
             step = (2.0 * (b - start).max(step)).min(longest);
         }
-        (g, h)
     }
 
-    /// (∫ G_n r_y dl, ∫ H_n r_y dl) over the meridian segment a–b from x, bisected as
-    /// [`ElementRules`] asks.
+    /// Adds (∫ G_n r_y dl, ∫ H_n r_y dl) over the meridian segment a–b from x, bisected as
+    /// [`ElementRules`] asks, to `out`.
     pub(crate) fn element(
         &self,
+        out: &mut [Pair],
         x: [f64; 2],
         a: [f64; 2],
         b: [f64; 2],
         depth: usize,
-    ) -> (Complex64, Complex64) {
+    ) {
         let length = (b[0] - a[0]).hypot(b[1] - a[1]);
         let Some(rule) = self
             .element_rules
             .choose(distance_to_segment(x, a, b), length, depth)
         else {
             let m = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
-            let (g1, h1) = self.element(x, a, m, depth + 1);
-            let (g2, h2) = self.element(x, m, b, depth + 1);
-            return (g1 + g2, h1 + h2);
+            self.element(out, x, a, m, depth + 1);
+            self.element(out, x, m, b, depth + 1);
+            return;
         };
         let normal = Element {
             start: a,
@@ -131,20 +166,16 @@ impl RingKernel {
             arc_length: 0.0,
         }
         .normal();
-        let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
         for (t, w) in rule.nodes.iter().zip(&rule.weights) {
             let y = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
-            let (gi, hi) = self.ring(x, y, normal);
-            g += gi * (w * length);
-            h += hi * (w * length);
+            self.ring(out, x, y, normal, w * length);
         }
-        (g, h)
     }
 
-    /// The same integrals over `element` from its own midpoint: Duffy's transform on the
+    /// Adds the same integrals over `element` from its own midpoint: Duffy's transform on the
     /// rectangle |t| ≤ L/2, 0 ≤ φ ≤ φ₀ = min(π, L/r_x) around the singular point (two halves in
     /// t, two triangles each, the Jacobian u cancelling 1/R), panels beyond φ₀.
-    pub(crate) fn self_element(&self, element: &Element) -> (Complex64, Complex64) {
+    pub(crate) fn self_element(&self, out: &mut [Pair], element: &Element) {
         let x = element.midpoint();
         let normal = element.normal();
         let length = element.length();
@@ -154,34 +185,25 @@ impl RingKernel {
         ];
         let along = |t: f64| [x[0] + t * tangent[0], x[1] + t * tangent[1]];
         let phi0 = (length / x[0]).min(std::f64::consts::PI);
-        let (mut g, mut h) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-        let mut add = |t: f64, phi: f64, weight: f64| {
-            let y = along(t);
-            let s = (0.5 * phi).sin().powi(2);
-            let (gi, hi) = self.point(x, y, normal, s, (self.order as f64 * phi).cos());
-            // ×2: the mirror half φ < 0; × r_y: the ring's length element.
-            g += gi * (2.0 * y[0] * weight);
-            h += hi * (2.0 * y[0] * weight);
-        };
         for sign in [-1.0, 1.0] {
             let (a, b) = (sign * 0.5 * length, phi0);
             for (u, wu) in self.rule.nodes.iter().zip(&self.rule.weights) {
                 for (v, wv) in self.rule.nodes.iter().zip(&self.rule.weights) {
                     let jacobian = (a * b * u).abs() * wu * wv;
-                    add(a * u, b * u * v, jacobian);
-                    add(a * u * v, b * u, jacobian);
+                    // ×2: the mirror half φ < 0; × r_y: the ring's length element.
+                    for (t, phi) in [(a * u, b * u * v), (a * u * v, b * u)] {
+                        let y = along(t);
+                        self.add_point(out, x, y, normal, phi, 2.0 * y[0] * jacobian);
+                    }
                 }
             }
         }
         if phi0 < std::f64::consts::PI {
             for (t, w) in self.rule.nodes.iter().zip(&self.rule.weights) {
                 let y = along((t - 0.5) * length);
-                let (gi, hi) = self.over_phi(x, y, normal, phi0, phi0);
-                g += gi * (2.0 * y[0] * w * length);
-                h += hi * (2.0 * y[0] * w * length);
+                self.over_phi(out, x, y, normal, phi0, phi0, 2.0 * y[0] * w * length);
             }
         }
-        (g, h)
     }
 }
 
@@ -192,9 +214,11 @@ mod tests {
     #[test]
     fn the_order_zero_static_ring_is_the_complete_elliptic_integral() {
         // G₀ at k = 0 is 4K(m)/(4π√((r_x + r_y)² + Δz²)), m = 4 r_x r_y/((r_x + r_y)² + Δz²).
-        let kernel = RingKernel::new(0.0, 0);
+        let kernel = RingKernel::new(0.0, &[0]);
         let (x, y) = ([1.0, 0.0], [0.8, 0.3]);
-        let (g, _) = kernel.ring(x, y, [1.0, 0.0]);
+        let mut out = [[Complex64::new(0.0, 0.0); 2]];
+        kernel.ring(&mut out, x, y, [1.0, 0.0], 1.0);
+        let g = out[0][0];
         let q = (x[0] + y[0]).powi(2) + (x[1] - y[1]).powi(2);
         let m: f64 = 4.0 * x[0] * y[0] / q;
         // K(m) by the arithmetic–geometric mean: π / (2 AGM(1, √(1 − m))).
@@ -210,5 +234,24 @@ mod tests {
             "{} vs {expected}",
             g.re
         );
+    }
+
+    #[test]
+    fn orders_computed_together_equal_orders_computed_alone() {
+        // Together the φ panels follow the highest order; alone, each order's own. Both
+        // resolve the integrand, so they agree to the quadrature's accuracy, ~1e-10.
+        let (x, a, b) = ([0.5, 0.1], [0.45, 0.3], [0.3, 0.4]);
+        let orders = [0, 1, 3, 6];
+        let together = RingKernel::new(20.0, &orders);
+        let mut all = [[Complex64::new(0.0, 0.0); 2]; 4];
+        together.element(&mut all, x, a, b, 0);
+        for (pair, order) in all.iter().zip(orders) {
+            let mut one = [[Complex64::new(0.0, 0.0); 2]];
+            RingKernel::new(20.0, &[order]).element(&mut one, x, a, b, 0);
+            for layer in 0..2 {
+                let error = (one[0][layer] - pair[layer]).norm() / one[0][layer].norm();
+                assert!(error < 1e-10, "order {order}, layer {layer}: {error:e}");
+            }
+        }
     }
 }
