@@ -197,7 +197,7 @@ pub fn exit_code(error: &anyhow::Error) -> u8 {
 fn is_internal(error: &railnoise::Error) -> bool {
     use railnoise::Error as E;
     match error.root() {
-        E::Numerical(_) | E::Diverged { .. } => true,
+        E::Numerical(_) | E::Diverged { .. } | E::BoundaryElementSolve { .. } => true,
         E::OutOfRange { .. }
         | E::Implausible { .. }
         | E::MissingKey { .. }
@@ -224,7 +224,8 @@ fn is_internal(error: &railnoise::Error) -> bool {
         | E::NameTooLong { .. }
         | E::TooManyEntries { .. }
         | E::DuplicateLabel { .. }
-        | E::TooMuchWork { .. } => false,
+        | E::TooMuchWork { .. }
+        | E::RadiatingBoundary { .. } => false,
         // `root()` never returns `In`; a variant added to the library later is not known to be
         // the user's until it is listed here.
         _ => true,
