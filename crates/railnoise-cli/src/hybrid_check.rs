@@ -10,7 +10,7 @@ use railnoise::paper;
 use railnoise::study::{hybrid_case_of, hybrid_models_of, hybrid_study};
 use railnoise_plot::{grid_plot, hybrid_plot};
 
-use crate::load::load;
+use crate::load::{load, located};
 use crate::output::Outputs;
 use crate::say;
 use crate::spectra::cell;
@@ -22,6 +22,10 @@ const JUDGED_RANGE_HZ: [f64; 2] = [25.0, 5000.0];
 /// Runs the command: the Fig. 16 case (or the scenario's cases), or with `grid` the Fig. 17
 /// grid (with the scenario's models when a scenario is given), and writes the outputs to `out`.
 pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
+    let source = scenario.map_or_else(
+        || "the paper's cases".to_string(),
+        |p| p.display().to_string(),
+    );
     let (models, cases) = match scenario {
         Some(path) => {
             let loaded = load(Some(path))?;
@@ -46,10 +50,13 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
                     .map(|case| hybrid_case_of(case, explicit))
                     .collect::<Result<Vec<HybridCase>, _>>()?
             };
-            if explicit {
-                for case in &mut cases {
+            // Its step and work bound run every case too, the Fig. 17 grid included.
+            for case in &mut cases {
+                if explicit {
                     case.revolutions = first.options.revolutions;
                 }
+                case.time_step = first.options.time_step;
+                case.max_steps = first.options.max_steps;
             }
             (models, cases)
         }
@@ -60,7 +67,7 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed")
             .expect("the progress template is valid"),
     );
-    let study = hybrid_study(models, &cases, &|| progress.inc(1))?;
+    let study = located(&source, hybrid_study(models, &cases, &|| progress.inc(1)))?;
     progress.finish_and_clear();
     let mut outputs = Outputs::default();
     let (stem, plot) = if grid {

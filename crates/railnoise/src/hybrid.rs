@@ -64,6 +64,10 @@ pub struct HybridCase {
     pub speed: f64,
     /// Revolutions of each run; [`HybridCase::PERIODIC`] unless a scenario says otherwise.
     pub revolutions: Revolutions,
+    /// The RK4 step of both runs [s]; `None` for the automatic step.
+    pub time_step: Option<f64>,
+    /// Most RK4 steps of each run.
+    pub max_steps: u64,
 }
 
 impl HybridCase {
@@ -186,6 +190,8 @@ pub fn hybrid_check(
         (system(&models.modal_wheel)?, system(&models.simple_wheel)?);
     let options = SimulationOptions {
         revolutions: case.revolutions,
+        time_step: case.time_step,
+        max_steps: case.max_steps,
         ..SimulationOptions::default()
     };
     let period = case.trajectory.circumference() / case.speed;

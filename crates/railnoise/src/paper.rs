@@ -129,6 +129,8 @@ fn hybrid_new_flat(depth: f64, length: Option<f64>, static_load: f64, speed: f64
         static_load,
         speed,
         revolutions: HybridCase::PERIODIC,
+        time_step: None,
+        max_steps: crate::interaction::DEFAULT_MAX_STEPS,
     }
 }
 

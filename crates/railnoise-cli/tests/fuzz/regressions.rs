@@ -79,3 +79,19 @@ fn a_step_beyond_the_stability_limit_names_time_step_us() {
     assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("[simulation] time_step_us"), "{stderr}");
 }
+
+/// `hybrid-check` ignored `[simulation] time_step_us`: a step beyond the stability limit ran
+/// with exit 0 where `run` refuses it.
+#[test]
+fn the_hybrid_check_honours_the_time_step() {
+    let scenario = format!(
+        "{}\n[simulation]\ntime_step_us = 89.7\n",
+        crate::common::REFERENCE
+    );
+    let (code, stderr) = outcome("hybrid-check", &scenario);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.contains("in s.toml: [simulation] time_step_us: time step 89.7000 µs exceeds"),
+        "{stderr}"
+    );
+}

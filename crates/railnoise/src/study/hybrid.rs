@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::hybrid::{hybrid_check, HybridCase, HybridComparison, HybridModels};
-use crate::scenario::Case;
+use crate::scenario::{naming_the_step, Case};
 use crate::spectrum::{bands_between, Band};
 use crate::wheel::LumpedWheel;
 
@@ -69,6 +69,8 @@ pub fn hybrid_case_of(case: &Case, explicit_revolutions: bool) -> Result<HybridC
         } else {
             HybridCase::PERIODIC
         },
+        time_step: case.options.time_step,
+        max_steps: case.options.max_steps,
     })
 }
 
@@ -84,7 +86,7 @@ pub fn hybrid_study(
 ) -> Result<HybridStudy> {
     let bands = hybrid_bands();
     let one = |case: &HybridCase| {
-        let comparison = hybrid_check(&models, case, &bands);
+        let comparison = hybrid_check(&models, case, &bands).map_err(naming_the_step);
         progress();
         comparison
     };
