@@ -15,6 +15,6 @@ status=0
 RAILNOISE_FUZZ_CASES="$cases" cargo test --release -p railnoise-cli --test fuzz -- --nocapture \
     >"$log" 2>&1 || status=$?
 end=$(date +%s)
-grep -aE '^(fuzz:|known failure|slow case|test result)|minimal case' "$log" || true
+grep -aE "^(fuzz:|slow case|test result)|minimal case" "$log" || true
 echo "fuzz: $cases cases in $((end - start)) s (log: $log)"
 exit "$status"
