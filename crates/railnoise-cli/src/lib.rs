@@ -22,6 +22,7 @@ mod grid;
 mod hybrid_check;
 mod load;
 mod output;
+mod radiation;
 mod report;
 mod run;
 mod spectra;
@@ -125,6 +126,18 @@ enum Command {
         /// Scenario file (TOML) whose [modal_wheel] to solve; omit it for the preset.
         scenario: Option<PathBuf>,
         /// Directory for the files listed above.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Radiation efficiencies of the rail (vertical and lateral, free field and above the
+    /// ground) and of the sleeper, per one-third-octave band 50 Hz–10 kHz, by boundary elements.
+    ///
+    /// With no scenario, the UIC 60 rail and a 2.5 m × 0.25 m sleeper in air.
+    Radiation {
+        /// Scenario file (TOML) whose [radiation] to use; omit it for the defaults.
+        scenario: Option<PathBuf>,
+        /// Directory for rail_radiation.csv, sleeper_radiation.csv, rail_radiation.svg,
+        /// rail_radiation.png, sleeper_radiation.svg and sleeper_radiation.png.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -279,6 +292,7 @@ fn execute(command: Command) -> anyhow::Result<()> {
         Command::WheelModes { scenario, out } => {
             wheel_modes::wheel_modes(scenario.as_deref(), &out)
         }
+        Command::Radiation { scenario, out } => radiation::radiation(scenario.as_deref(), &out),
         Command::Template { which } => {
             template::template(which);
             Ok(())

@@ -356,3 +356,58 @@ fn wheel_modes_errors_name_the_file_and_table() {
     );
     assert!(!dir.path().join("out").exists());
 }
+
+#[test]
+fn radiation_writes_the_rail_and_sleeper_tables() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = railnoise(&["radiation"], dir.path());
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let rail = std::fs::read_to_string(dir.path().join("out/rail_radiation.csv")).unwrap();
+    assert!(rail.starts_with(
+        "band_hz,vertical_free_field,lateral_free_field,vertical_ground,lateral_ground\n50.0,"
+    ));
+    assert_eq!(rail.lines().count(), 25, "24 bands 50 Hz–10 kHz");
+    let sleeper = std::fs::read_to_string(dir.path().join("out/sleeper_radiation.csv")).unwrap();
+    // The 0.0727 at the 50 Hz band (its exact centre, 50.12 Hz).
+    let first: f64 = sleeper.lines().nth(1).unwrap()[5..].parse().unwrap();
+    assert!((first - 0.0727).abs() < 0.5e-4, "{sleeper}");
+    for file in ["rail_radiation", "sleeper_radiation"] {
+        for ext in ["svg", "png"] {
+            assert!(dir.path().join(format!("out/{file}.{ext}")).exists());
+        }
+    }
+    // A user's outline, and a bad one named by its key.
+    let square = "y_mm,z_mm\n-50,0\n50,0\n50,100\n-50,100\n";
+    std::fs::write(dir.path().join("square.csv"), square).unwrap();
+    std::fs::write(
+        dir.path().join("r.toml"),
+        "[radiation]\nrail_outline_file = \"square.csv\"\n",
+    )
+    .unwrap();
+    let output = railnoise(&["radiation", "r.toml", "--out", "sq"], dir.path());
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    std::fs::write(dir.path().join("bad.csv"), "y_m,z_m\n0,0\n1,x\n0,1\n").unwrap();
+    std::fs::write(
+        dir.path().join("b.toml"),
+        "[radiation]\nrail_outline_file = \"bad.csv\"\n",
+    )
+    .unwrap();
+    let output = railnoise(&["radiation", "b.toml", "--out", "bad"], dir.path());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains(
+            "in b.toml: [radiation] rail_outline_file = \"bad.csv\": radiating boundary: line 3"
+        ),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("bad").exists());
+}

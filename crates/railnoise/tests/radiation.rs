@@ -277,29 +277,32 @@ fn a_thin_rigid_disc_radiates_as_its_dipole() {
 #[test]
 fn the_sleeper_matches_the_quoted_values() {
     // Issue 10: 2.5 × 0.25 m baffled, c₀ = 343 m/s: 0.0727, 0.2011, 0.5185, 0.9074, 1.0646 at
-    // 50, 100, 250, 500, 1000 Hz, within 1 %. (Independently, mpmath's adaptive quadrature of
-    // the same double integral gives 0.07238, 0.20114, 0.51627, 0.90602, 1.06458.)
+    // the 50, 100, 250, 500, 1000 Hz bands, within 1 %. The quoted values are those at the
+    // bands' exact mid-band frequencies (50.12, 100, 251.2, 501.2, 1000 Hz), where they agree
+    // to their four digits; at the nominal frequencies σ is up to 0.45 % lower (mpmath's
+    // adaptive quadrature of the same double integral there: 0.07238, 0.20114, 0.51627,
+    // 0.90602, 1.06458).
     let medium = Medium::air();
-    for (frequency, quoted, independent) in [
+    for (nominal, quoted, at_nominal) in [
         (50.0, 0.0727, 0.072_375_1),
         (100.0, 0.2011, 0.201_140_4),
         (250.0, 0.5185, 0.516_274_8),
         (500.0, 0.9074, 0.906_018_4),
         (1000.0, 1.0646, 1.064_578_8),
     ] {
-        let sigma = rectangular_piston_efficiency(2.5, 0.25, medium.wavenumber(frequency));
-        eprintln!(
-            "sleeper {frequency} Hz: {sigma:.5} quoted {quoted} ({:+.2} %)",
-            100.0 * relative(sigma, quoted)
-        );
+        let sigma = |f: f64| rectangular_piston_efficiency(2.5, 0.25, medium.wavenumber(f));
+        let centre = railnoise::spectrum::bands_between(nominal, nominal)[0].centre;
+        // Four digits quoted: half a unit of the last is the tolerance.
         assert!(
-            relative(sigma, quoted).abs() < 0.01,
-            "{frequency} Hz: {sigma} vs {quoted}"
+            (sigma(centre) - quoted).abs() <= 0.5e-4 * 1.0001,
+            "{nominal} Hz band at {centre} Hz: {} vs {quoted}",
+            sigma(centre)
         );
         // The quadrature itself: 8-point panels of a quarter wavelength, ~1e-7.
         assert!(
-            relative(sigma, independent).abs() < 1e-6,
-            "{frequency} Hz: {sigma} vs {independent}"
+            relative(sigma(nominal), at_nominal).abs() < 1e-6,
+            "{nominal} Hz: {} vs {at_nominal}",
+            sigma(nominal)
         );
     }
 }

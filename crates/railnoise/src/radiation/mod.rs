@@ -38,6 +38,7 @@ mod quadrature;
 mod ring_kernel;
 mod section;
 mod special;
+mod uic60;
 
 pub use axisymmetric::{AxisymmetricOptions, Meridian, ModalRadiation, RingField, RingRadiator};
 pub use boundary::Element;
@@ -48,3 +49,4 @@ pub use plane::{
     rigid_body_efficiencies, PlaneField, PlaneOptions, PlaneRadiator, RigidBodyEfficiency,
 };
 pub use section::Section;
+pub use uic60::{outline_from_csv, uic60_outline, UIC60_OUTLINE_CSV};

@@ -8,6 +8,7 @@ mod contact;
 mod defect;
 mod locate;
 mod modal_wheel;
+mod radiation;
 mod ranges;
 mod simulation;
 mod spectra;
@@ -19,6 +20,9 @@ pub use defect::{kebab, DefectKind, DefectSpec, ReadFile};
 pub use modal_wheel::{
     FiniteElementWheel, HubName, ModalWheelSpec, SectionName, DEFAULT_AXLE_MASS_KG,
     DEFAULT_ELEMENT_SIZE_MM, DEFAULT_MAX_ELEMENTS,
+};
+pub use radiation::{
+    RadiationSpec, DEFAULT_ELEMENTS_PER_WAVELENGTH, DEFAULT_GROUND_DISTANCE_M, DEFAULT_SLEEPER_M,
 };
 pub use ranges::{keyed, range_of, Checker, Domain, KeyRange, HARD_LIMIT_FACTOR, RANGES};
 pub use simulation::{
@@ -80,6 +84,9 @@ pub struct Scenario {
     /// The bands of the spectra.
     #[serde(default, skip_serializing_if = "is_default")]
     pub spectra: SpectraSpec,
+    /// The air and the track's radiators.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub radiation: RadiationSpec,
     /// The defect cases.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub defect: Vec<DefectSpec>,
@@ -205,6 +212,9 @@ impl Scenario {
         self.spectra
             .check(&mut checker)
             .map_err(|e| e.within("[spectra]"))?;
+        self.radiation
+            .check(&mut checker)
+            .map_err(|e| e.within("[radiation]"))?;
         for (i, spec) in self.defect.iter().enumerate() {
             spec.check(&mut checker, self.wheel_radius_or_default())
                 .map_err(|e| e.within(defect_context(i, spec)))?;

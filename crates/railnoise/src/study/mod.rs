@@ -8,6 +8,8 @@
 //!   feature), reporting progress through a callback; [`SweepRow`] is a row of `sweep.csv`.
 //! * [`HistoryRows`] chooses which steps of a time history an output keeps.
 //! * [`hybrid_study`] runs the hybrid check of section 5.3 on a scenario's models or the paper's.
+//! * [`rail_radiation`] and [`sleeper_radiation`] tabulate the radiation efficiencies of the
+//!   track per band.
 //!
 //! The command-line tool and the Python package are argument parsing, files and plots over
 //! these functions; every number they write comes from here.
@@ -37,6 +39,7 @@
 
 mod hybrid;
 mod outcome;
+mod radiation;
 mod rows;
 mod summary;
 mod sweep;
@@ -45,6 +48,10 @@ pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, H
 pub use outcome::{
     largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
     OVERALL_BAND_RANGE_HZ,
+};
+pub use radiation::{
+    radiation_bands, rail_radiation, sleeper_radiation, RadiationSettings, RailRadiationRow,
+    SleeperRadiationRow,
 };
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
