@@ -3,16 +3,16 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Allowed, Error, Result};
+use crate::error::{Error, Result};
 use crate::scenario::ReadFile;
 use crate::scenario::{keyed, Checker};
-use crate::units::{count_error, Unit, GPA, MM};
+use crate::units::{count_error, GPA, MM};
 
 /// The table name in messages and in the range table.
 const TABLE: &str = "[modal_wheel]";
 use crate::wheel::fe::{
-    estimated_elements, mesh, modal_analysis_with_progress, HubBoundary, Material, Mesh,
-    ModalOptions, SectionPolygon, WheelSection, MAX_ELEMENTS,
+    element_size_error, estimated_elements, mesh, modal_analysis_with_progress, HubBoundary,
+    Material, Mesh, ModalOptions, SectionPolygon, WheelSection, MAX_ELEMENTS,
 };
 use crate::wheel::{DampingRule, ModalWheel};
 
@@ -274,16 +274,14 @@ impl ModalWheelSpec {
         if estimate <= limit as f64 {
             return Ok(());
         }
-        Err(Error::OutOfRange {
-            parameter: "element_size".to_string(),
-            value: element_size,
-            unit: Unit::M,
-            allowed: Allowed::Text(format!(
+        Err(element_size_error(
+            element_size,
+            format!(
                 "large enough for at most max_elements = {limit} elements (this section would \
                  have about {estimate:.0}; {DEFAULT_MAX_ELEMENTS} take some 30 s to solve); \
                  raise [modal_wheel] max_elements to run it"
-            )),
-        })
+            ),
+        ))
     }
 
     /// The rigid unsprung mass added to the receptance [kg].

@@ -40,15 +40,13 @@ pub fn mesh(section: &SectionPolygon, element_size: f64) -> Result<Mesh> {
     require_positive("element_size", element_size, Unit::M)?;
     let estimate = estimated_elements(section, element_size);
     if estimate > MAX_ELEMENTS as f64 {
-        return Err(Error::OutOfRange {
-            parameter: "element_size".to_string(),
-            value: element_size,
-            unit: Unit::M,
-            allowed: Allowed::Text(format!(
+        return Err(element_size_error(
+            element_size,
+            format!(
                 "large enough for at most {MAX_ELEMENTS} elements (this one gives about \
                  {estimate:.0})"
-            )),
-        });
+            ),
+        ));
     }
     let (_, contact) = section.anticlockwise_with_contact();
     let triangulation = triangulated(section, element_size)?;
@@ -57,6 +55,16 @@ pub fn mesh(section: &SectionPolygon, element_size: f64) -> Result<Mesh> {
     let mesh = nine_node_mesh(nodes, &quads, contact, section.size());
     mesh.validate()?;
     Ok(mesh)
+}
+
+/// An element size [m] refused, with what it must be.
+pub(crate) fn element_size_error(element_size: f64, allowed: String) -> Error {
+    Error::OutOfRange {
+        parameter: "element_size".to_string(),
+        value: element_size,
+        unit: Unit::M,
+        allowed: Allowed::Text(allowed),
+    }
 }
 
 /// The Delaunay triangulation of the section: its outline split into segments of twice the
@@ -110,19 +118,17 @@ fn check_slivers(t: &Triangulation, element_size: f64) -> Result<()> {
     if aspect <= MAX_ASPECT_RATIO {
         return Ok(());
     }
-    Err(Error::OutOfRange {
-        parameter: "element_size".to_string(),
-        value: element_size,
-        unit: Unit::M,
-        allowed: Allowed::Text(format!(
+    Err(element_size_error(
+        element_size,
+        format!(
             "small enough to follow the outline: near (r, z) = ({:.1}, {:.1}) mm the section is \
              about {} times thinner than the elements (at most {MAX_ASPECT_RATIO} allowed); use a \
              smaller element size or a thicker outline",
             at[0] * 1e3,
             at[1] * 1e3,
             crate::units::significant(aspect, 2),
-        )),
-    })
+        ),
+    ))
 }
 
 /// Splits every outline edge into equal segments no longer than `spacing`.

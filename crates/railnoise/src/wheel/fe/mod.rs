@@ -39,6 +39,7 @@ pub use assembly::{assemble, dof, SectionMatrices};
 pub use hub::HubBoundary;
 pub use material::Material;
 pub use mesh::Mesh;
+pub(crate) use mesher::element_size_error;
 pub use mesher::{estimated_elements, mesh, MAX_ASPECT_RATIO, MAX_ELEMENTS};
 pub use polygon::SectionPolygon;
 pub use section::WheelSection;
