@@ -71,8 +71,10 @@ mod tests {
         let (low, high) = outline.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
             (lo.min(p[1]), hi.max(p[1]))
         });
-        // Its first line: foot at z = −0.0471 m, head top at z = 0.1249 m (172 mm high).
-        assert!((low + 0.0471).abs() < 1e-9 && (high - 0.1249).abs() < 1e-9);
+        // Its first line: foot at z = −0.0471 m (a flat edge: exact), head top at z = 0.1249 m,
+        // the crown arc's apex, which the 1000 points sample to within 10 µm (5 µm below).
+        assert!((low + 0.0471).abs() < 1e-12, "{low}");
+        assert!((high - 0.1249).abs() < 1e-5, "{high}");
     }
 
     #[test]
