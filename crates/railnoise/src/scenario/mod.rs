@@ -10,6 +10,7 @@ mod locate;
 mod modal_wheel;
 mod radiation;
 mod ranges;
+mod receptance_checks;
 mod simulation;
 mod spectra;
 mod track;
