@@ -3,31 +3,17 @@
 //! `cargo bench -p railnoise --bench radiation`. Target (issue 10): the 24 one-third-octave
 //! bands 50 Hz–10 kHz, vertical and lateral, free field, ≤ 1 s on one core.
 
-use std::path::PathBuf;
-
 use divan::Bencher;
-use railnoise::radiation::{rigid_body_efficiencies, Medium, PlaneOptions, Section};
+use railnoise::radiation::{rigid_body_efficiencies, uic60_outline, Medium, PlaneOptions, Section};
 use railnoise::spectrum::bands_between;
 
 fn main() {
     divan::main();
 }
 
-/// The outline shipped with the integration tests, `[y, z]` [m].
+/// The UIC 60 outline the library ships.
 fn uic60() -> Section {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/uic60_rail_outline.csv");
-    let text = std::fs::read_to_string(path).expect("outline file");
-    let outline: Vec<[f64; 2]> = text
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with('y'))
-        .map(|l| {
-            let mut cells = l
-                .split(',')
-                .map(|c| c.trim().parse::<f64>().expect("number"));
-            [cells.next().expect("y"), cells.next().expect("z")]
-        })
-        .collect();
-    Section::new(&outline).expect("UIC 60 outline")
+    Section::new(&uic60_outline()).expect("UIC 60 outline")
 }
 
 /// All 24 bands, both directions, default options (10 elements per wavelength, 100 at least).

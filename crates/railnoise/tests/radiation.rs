@@ -5,8 +5,9 @@
 
 mod common;
 
-use common::radiation::{circle, relative, sphere_meridian, uic60_outline};
+use common::radiation::{circle, relative, sphere_meridian};
 use num_complex::Complex64;
+use railnoise::radiation::uic60_outline;
 use railnoise::radiation::{
     circular_piston_efficiency, cylinder_efficiency, rectangular_piston_efficiency,
     rigid_body_efficiencies, sphere_efficiency, AxisymmetricOptions, Medium, Meridian,

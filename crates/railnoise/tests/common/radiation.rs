@@ -1,22 +1,5 @@
 //! Helpers for the radiation tests.
 
-use std::path::PathBuf;
-
-/// The UIC 60 outline of `tests/data/uic60_rail_outline.csv`, `[y, z]` [m].
-pub fn uic60_outline() -> Vec<[f64; 2]> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/uic60_rail_outline.csv");
-    let text = std::fs::read_to_string(path).expect("outline file");
-    text.lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with('y'))
-        .map(|l| {
-            let mut cells = l
-                .split(',')
-                .map(|c| c.trim().parse::<f64>().expect("number"));
-            [cells.next().expect("y"), cells.next().expect("z")]
-        })
-        .collect()
-}
-
 /// `count` points on the circle of `radius` about the origin, counter-clockwise.
 pub fn circle(radius: f64, count: usize) -> Vec<[f64; 2]> {
     (0..count)
