@@ -31,6 +31,7 @@ mod template;
 mod track;
 mod wheel;
 mod wheel_modes;
+mod wheel_radiation;
 mod wheel_receptance;
 
 use std::path::PathBuf;
@@ -129,17 +130,24 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
-    /// Radiation efficiencies of the rail (vertical and lateral, free field and above the
-    /// ground) and of the sleeper, per one-third-octave band 50 Hz–10 kHz, by boundary elements.
+    /// Radiation efficiencies per one-third-octave band 50 Hz–10 kHz, by boundary elements:
+    /// the rail (vertical and lateral, free field and above the ground), the sleeper, and
+    /// every mode of the finite-element wheel (its table cached in radiation.json).
     ///
-    /// With no scenario, the UIC 60 rail and a 2.5 m × 0.25 m sleeper in air.
+    /// With no scenario, the UIC 60 rail, a 2.5 m × 0.25 m sleeper and the UIC 920 mm wheel
+    /// preset in air.
     Radiation {
-        /// Scenario file (TOML) whose [radiation] to use; omit it for the defaults.
+        /// Scenario file (TOML) whose [radiation] and [modal_wheel] to use; omit it for the
+        /// defaults.
         scenario: Option<PathBuf>,
-        /// Directory for rail_radiation.csv, sleeper_radiation.csv, rail_radiation.svg,
-        /// rail_radiation.png, sleeper_radiation.svg and sleeper_radiation.png.
+        /// Directory for rail_radiation.csv, sleeper_radiation.csv, wheel_radiation.csv,
+        /// radiation.json and the plots rail_radiation, sleeper_radiation and
+        /// wheel_radiation (.svg and .png).
         #[arg(long, default_value = "out")]
         out: PathBuf,
+        /// Leave the wheel out (its modes and their radiation take about 10 s).
+        #[arg(long)]
+        skip_wheel: bool,
     },
     /// Print a commented scenario to start from: `railnoise template run > my.toml`.
     ///
@@ -231,6 +239,7 @@ fn is_internal(error: &railnoise::Error) -> bool {
         | E::NonPositiveJacobian { .. }
         | E::FrequencyLimitBelowFirstMode { .. }
         | E::ModalData { .. }
+        | E::RadiationTable { .. }
         | E::RecordTooShort { .. }
         | E::BandNotResolved { .. }
         | E::TimeStepTooCoarseForBands { .. }
@@ -292,7 +301,11 @@ fn execute(command: Command) -> anyhow::Result<()> {
         Command::WheelModes { scenario, out } => {
             wheel_modes::wheel_modes(scenario.as_deref(), &out)
         }
-        Command::Radiation { scenario, out } => radiation::radiation(scenario.as_deref(), &out),
+        Command::Radiation {
+            scenario,
+            out,
+            skip_wheel,
+        } => radiation::radiation(scenario.as_deref(), &out, skip_wheel),
         Command::Template { which } => {
             template::template(which);
             Ok(())

@@ -1,10 +1,11 @@
-//! `railnoise radiation`: radiation efficiencies of the rail and the sleeper per band.
+//! `railnoise radiation`: radiation efficiencies of the rail, the sleeper and the wheel's
+//! modes per band.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 use railnoise::radiation::{outline_from_csv, uic60_outline};
-use railnoise::scenario::RadiationSpec;
+use railnoise::scenario::{ModalWheelSpec, RadiationSpec};
 use railnoise::study::{
     radiation_bands, rail_radiation, sleeper_radiation, RadiationSettings, RailRadiationRow,
     SleeperRadiationRow,
@@ -14,36 +15,29 @@ use railnoise_plot::chart::{render, Figure, Panel, Series};
 use crate::load::{load_scenario, located, read_named};
 use crate::output::Outputs;
 use crate::say;
+use crate::wheel_modes::DEFAULT_RADIUS;
+use crate::wheel_radiation::{add_outputs, table, wheel_of};
 
-/// Runs the command and writes its outputs to `out`.
-pub fn radiation(scenario: Option<&Path>, out: &Path) -> Result<()> {
-    let (source, spec, directory) = match scenario {
+/// Runs the command and writes its outputs to `out`; `skip_wheel` leaves the wheel out.
+pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Result<()> {
+    let (source, spec, directory, wheel_spec, radius) = match scenario {
         Some(path) => {
             let (source, scenario) = load_scenario(path)?;
             let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
-            (source, scenario.radiation, directory)
+            let radius = scenario.wheel_radius_or_default();
+            (source, scenario.radiation, directory, scenario.modal_wheel, radius)
         }
         None => (
-            "the default track (UIC 60 rail, 2.5 m × 0.25 m sleeper)".to_string(),
+            "the default track and wheel (UIC 60 rail, 2.5 m × 0.25 m sleeper, UIC 920 mm wheel preset)"
+                .to_string(),
             RadiationSpec::default(),
             PathBuf::new(),
+            ModalWheelSpec::default(),
+            DEFAULT_RADIUS,
         ),
     };
     let settings = located(&source, spec.settings())?;
-    let (outline, rail_name) = match &spec.rail_outline_file {
-        Some(name) => {
-            let text = read_named(&directory, "rail_outline_file", name)
-                .map_err(crate::InputError)
-                .map_err(|e| anyhow::Error::new(e).context(format!("in {source}: [radiation]")))?;
-            let place = format!("[radiation] rail_outline_file = \"{name}\"");
-            let outline = located(
-                &source,
-                outline_from_csv(&text).map_err(|e| e.within(place)),
-            )?;
-            (outline, name.clone())
-        }
-        None => (uic60_outline(), "UIC 60".to_string()),
-    };
+    let (outline, rail_name) = rail_outline(&spec, &directory, &source)?;
     let bands = radiation_bands();
     let rail = located(&source, rail_radiation(&outline, &settings, &bands))?;
     let sleeper = sleeper_radiation(&settings, &bands);
@@ -52,9 +46,27 @@ pub fn radiation(scenario: Option<&Path>, out: &Path) -> Result<()> {
     outputs.add("sleeper_radiation.csv", sleeper_csv(&sleeper)?);
     outputs.add_figure("rail_radiation", rail_plot(&rail, &rail_name, &settings)?);
     outputs.add_figure("sleeper_radiation", sleeper_plot(&sleeper, &settings)?);
+    let mut wheel_line = String::new();
+    if !skip_wheel {
+        let wheel = wheel_of(&wheel_spec, radius, &directory, &source)?;
+        let table = table(
+            &wheel,
+            &settings,
+            &bands,
+            spec.radiation_file.as_deref(),
+            (&directory, &source),
+        )?;
+        let title = format!(
+            "Wheel, {} modes below {} Hz",
+            wheel.modes.len(),
+            wheel.frequency_limit
+        );
+        add_outputs(&mut outputs, &table, &title)?;
+        wheel_line = format!(", and {} wheel modes", wheel.modes.len());
+    }
     let written = outputs.write(out)?;
     say(format!(
-        "{source}: {rail_name} rail and a {} m × {} m sleeper, {} bands 50 Hz–10 kHz",
+        "{source}: {rail_name} rail and a {} m × {} m sleeper{wheel_line}, {} bands 50 Hz–10 kHz",
         settings.sleeper[0],
         settings.sleeper[1],
         bands.len()
@@ -63,6 +75,23 @@ pub fn radiation(scenario: Option<&Path>, out: &Path) -> Result<()> {
         say(format!("wrote {}", path.display()));
     }
     Ok(())
+}
+
+/// The rail outline the scenario names, or the UIC 60's, with its name.
+fn rail_outline(
+    spec: &RadiationSpec,
+    directory: &Path,
+    source: &str,
+) -> Result<(Vec<[f64; 2]>, String)> {
+    let Some(name) = &spec.rail_outline_file else {
+        return Ok((uic60_outline(), "UIC 60".to_string()));
+    };
+    let text = read_named(directory, "rail_outline_file", name)
+        .map_err(crate::InputError)
+        .map_err(|e| anyhow::Error::new(e).context(format!("in {source}: [radiation]")))?;
+    let place = format!("[radiation] rail_outline_file = \"{name}\"");
+    let outline = located(source, outline_from_csv(&text).map_err(|e| e.within(place)))?;
+    Ok((outline, name.clone()))
 }
 
 fn rail_csv(rows: &[RailRadiationRow]) -> Result<String> {

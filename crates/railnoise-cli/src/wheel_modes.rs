@@ -15,7 +15,7 @@ use railnoise_plot::chart::{render, Figure, Panel, Series};
 use railnoise_plot::mesh_figure;
 
 /// The paper's wheel radius, for a run without a scenario [m].
-const DEFAULT_RADIUS: f64 = 0.46;
+pub(crate) const DEFAULT_RADIUS: f64 = 0.46;
 
 /// Runs the command and writes its outputs to `out`.
 pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
@@ -70,7 +70,7 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
 }
 
 /// Solves the model with a progress bar over the circumferential orders.
-fn solve(
+pub(crate) fn solve(
     spec: &ModalWheelSpec,
     radius: f64,
     read_file: &dyn Fn(&str) -> Result<String, String>,
@@ -85,7 +85,8 @@ fn solve(
     Ok(wheel?)
 }
 
-fn family(family: ModeFamily) -> &'static str {
+/// A family as `modes.csv` spells it.
+pub(crate) fn family(family: ModeFamily) -> &'static str {
     match family {
         ModeFamily::Axial => "axial",
         ModeFamily::Radial => "radial",

@@ -358,7 +358,7 @@ fn wheel_modes_errors_name_the_file_and_table() {
 }
 
 #[test]
-fn radiation_writes_the_rail_and_sleeper_tables() {
+fn radiation_writes_the_rail_sleeper_and_wheel_tables() {
     let dir = tempfile::tempdir().unwrap();
     let output = railnoise(&["radiation"], dir.path());
     assert!(
@@ -375,11 +375,45 @@ fn radiation_writes_the_rail_and_sleeper_tables() {
     // The 0.0727 at the 50 Hz band (its exact centre, 50.12 Hz).
     let first: f64 = sleeper.lines().nth(1).unwrap()[5..].parse().unwrap();
     assert!((first - 0.0727).abs() < 0.5e-4, "{sleeper}");
-    for file in ["rail_radiation", "sleeper_radiation"] {
+    for file in ["rail_radiation", "sleeper_radiation", "wheel_radiation"] {
         for ext in ["svg", "png"] {
             assert!(dir.path().join(format!("out/{file}.{ext}")).exists());
         }
     }
+    // The wheel: one row per mode of the preset (34 below 6 kHz) and band.
+    let wheel = std::fs::read_to_string(dir.path().join("out/wheel_radiation.csv")).unwrap();
+    assert!(wheel.starts_with(
+        "n,family,nodal_circles,frequency_hz,band_hz,sigma,sigma_axial,sigma_radial,mode,"
+    ));
+    assert_eq!(wheel.lines().count(), 1 + 34 * 24);
+    // Read back from radiation.json: the same table, without the boundary elements.
+    std::fs::write(
+        dir.path().join("cached.toml"),
+        "[radiation]\nradiation_file = \"out/radiation.json\"\n",
+    )
+    .unwrap();
+    let output = railnoise(&["radiation", "cached.toml", "--out", "cached"], dir.path());
+    assert!(
+        String::from_utf8_lossy(&output.stdout).contains("the wheel's radiation read from"),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let again = std::fs::read_to_string(dir.path().join("cached/wheel_radiation.csv")).unwrap();
+    assert_eq!(again, wheel);
+    // A table of other air is refused, naming the key and the difference.
+    std::fs::write(
+        dir.path().join("warm.toml"),
+        "[radiation]\nradiation_file = \"out/radiation.json\"\nsound_speed_m_per_s = 349\n",
+    )
+    .unwrap();
+    let output = railnoise(&["radiation", "warm.toml", "--out", "warm"], dir.path());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("[radiation] radiation_file = \"out/radiation.json\": wheel radiation table: it was not computed for this wheel and air: it has sound_speed_m_per_s = 343, the scenario 349"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("warm").exists());
     // A user's outline, and a bad one named by its key.
     let square = "y_mm,z_mm\n-50,0\n50,0\n50,100\n-50,100\n";
     std::fs::write(dir.path().join("square.csv"), square).unwrap();
@@ -388,7 +422,10 @@ fn radiation_writes_the_rail_and_sleeper_tables() {
         "[radiation]\nrail_outline_file = \"square.csv\"\n",
     )
     .unwrap();
-    let output = railnoise(&["radiation", "r.toml", "--out", "sq"], dir.path());
+    let output = railnoise(
+        &["radiation", "r.toml", "--out", "sq", "--skip-wheel"],
+        dir.path(),
+    );
     assert!(
         output.status.success(),
         "{}",
@@ -400,7 +437,10 @@ fn radiation_writes_the_rail_and_sleeper_tables() {
         "[radiation]\nrail_outline_file = \"bad.csv\"\n",
     )
     .unwrap();
-    let output = railnoise(&["radiation", "b.toml", "--out", "bad"], dir.path());
+    let output = railnoise(
+        &["radiation", "b.toml", "--out", "bad", "--skip-wheel"],
+        dir.path(),
+    );
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(1), "{stderr}");
     assert!(

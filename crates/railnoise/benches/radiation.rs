@@ -84,3 +84,23 @@ fn wheel_sized_orders_0_to_10_2_khz(bencher: Bencher) {
         .unwrap()
     });
 }
+
+/// The preset wheel's modes (10 mm elements, every mode below 6 kHz, orders 0–10).
+fn preset_wheel() -> railnoise::wheel::ModalWheel {
+    railnoise::scenario::ModalWheelSpec::default()
+        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
+        .expect("preset wheel")
+}
+
+/// Every mode of the preset wheel below 6 kHz at the 24 bands 50 Hz–10 kHz, all cores.
+/// Target (issue 10): ≤ 20 s on two cores.
+#[divan::bench(sample_count = 1)]
+fn wheel_every_mode_24_bands(bencher: Bencher) {
+    use railnoise::study::{radiation_bands, wheel_radiation};
+    let wheel = preset_wheel();
+    let settings = railnoise::scenario::RadiationSpec::default()
+        .settings()
+        .unwrap();
+    let bands = radiation_bands();
+    bencher.bench(|| wheel_radiation(divan::black_box(&wheel), &settings, &bands, &|| {}).unwrap());
+}

@@ -243,6 +243,12 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
+    /// A wheel radiation table (`radiation.json`) cannot be used.
+    #[error("wheel radiation table: {message}")]
+    RadiationTable {
+        /// What is wrong with it.
+        message: String,
+    },
     /// A record is shorter than the period whose line spectrum is asked for.
     #[error(
         "a record of {record_ms:.3} ms ({samples} samples) is shorter than the period of \

@@ -159,7 +159,8 @@ pub struct RingField<'a> {
 
 /// The radiation of a surface motion given by its axial and radial components, split by
 /// component. Each σ is referred to the whole surface and the mean-square normal velocity of
-/// the motion it belongs to (the axial part alone, the radial part alone, or both).
+/// the motion it belongs to (the axial part alone, the radial part alone, or both). Powers
+/// below the round-off of the solve (σ below about 1e-15) may be 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModalRadiation {
     /// Power of the whole motion [W].
@@ -218,7 +219,7 @@ impl RingRadiator {
             meridian.length(),
             options.min_elements,
         )?;
-        let elements = mesh(&meridian.vertices, meridian.closed, size);
+        let elements = mesh(&meridian.vertices, meridian.closed, size, true);
         // Every order but 0 vanishes on the axis, where a CHIEF row would be empty.
         let r_max = meridian.vertices.iter().map(|p| p[0]).fold(0.0, f64::max);
         let min_r = if orders == [0] { 0.0 } else { 0.1 * r_max };
@@ -305,17 +306,17 @@ impl RingRadiator {
         })
     }
 
-    /// The radiation of a motion given at the meridian's vertices (in the order they were
-    /// given to [`Meridian::new`]) as `[axial, radial]` velocity amplitudes [m/s], linearly
-    /// interpolated along the meridian; each element takes the normal component
-    /// v_n = v_r n_r + v_z n_z at its midpoint. Total and per component.
-    ///
-    /// # Errors
-    /// As [`RingRadiator::solve`].
+    /// The outward normal velocity of each element [m/s] for a motion given at the meridian's
+    /// vertices (in the order they were given to [`Meridian::new`]) as `[axial, radial]`
+    /// velocity amplitudes [m/s], linearly interpolated along the meridian: per component,
+    /// v_n = v_r n_r or v_z n_z with the motion averaged over the element.
     ///
     /// # Panics
     /// When `velocity` does not have one value per vertex.
-    pub fn modal(&self, velocity: &[[Complex64; 2]]) -> Result<ModalRadiation> {
+    pub fn normal_velocity_parts(
+        &self,
+        velocity: &[[Complex64; 2]],
+    ) -> (Vec<Complex64>, Vec<Complex64>) {
         assert_eq!(
             velocity.len(),
             self.meridian.vertices.len(),
@@ -328,26 +329,64 @@ impl RingRadiator {
         let arc = arc_lengths(&self.meridian.vertices, self.meridian.closed);
         let axial: Vec<Complex64> = velocity.iter().map(|v| v[0]).collect();
         let radial: Vec<Complex64> = velocity.iter().map(|v| v[1]).collect();
+        let rule = GaussRule::new(4);
+        let (total, closed) = (*arc.last().expect("edges"), self.meridian.closed);
+        // The mean of the interpolated motion over the element's surface of revolution
+        // (weighted by r) rather than its midpoint value: exact for a linear motion on a
+        // straight element.
+        let mean = |values: &[Complex64], e: &Element| -> Complex64 {
+            let (mut sum, mut area) = (Complex64::new(0.0, 0.0), 0.0);
+            for (t, w) in rule.nodes.iter().zip(&rule.weights) {
+                let s = e.arc_length + (t - 0.5) * e.length();
+                let s = if closed {
+                    s.rem_euclid(total)
+                } else {
+                    s.clamp(0.0, total)
+                };
+                let r = e.start[0] + t * (e.end[0] - e.start[0]);
+                sum += interpolate(values, &arc, s) * (w * r);
+                area += w * r;
+            }
+            sum / area
+        };
         let part = |values: &[Complex64], component: usize| -> Vec<Complex64> {
             self.elements
                 .iter()
-                .map(|e| interpolate(values, &arc, e.arc_length) * e.normal()[component])
+                .map(|e| mean(values, e) * e.normal()[component])
                 .collect()
         };
-        let (v_axial, v_radial) = (part(&axial, 1), part(&radial, 0));
+        (part(&axial, 1), part(&radial, 0))
+    }
+
+    /// The radiation of a motion given at the meridian's vertices as `[axial, radial]`
+    /// velocity amplitudes [m/s] ([`RingRadiator::normal_velocity_parts`]): total and per
+    /// component.
+    ///
+    /// # Errors
+    /// As [`RingRadiator::solve`].
+    ///
+    /// # Panics
+    /// When `velocity` does not have one value per vertex.
+    pub fn modal(&self, velocity: &[[Complex64; 2]]) -> Result<ModalRadiation> {
+        let (v_axial, v_radial) = self.normal_velocity_parts(velocity);
         let total: Vec<Complex64> = v_axial.iter().zip(&v_radial).map(|(a, r)| a + r).collect();
         let (whole, a, r) = (
             self.solve(&total)?,
             self.solve(&v_axial)?,
             self.solve(&v_radial)?,
         );
+        // A high order far below coincidence radiates a tiny residue of a mostly reactive
+        // field, below the round-off of the solve: its active power can come out negative
+        // (down to σ = −7e-16 on the preset wheel's n ≥ 5 modes at 50–100 Hz), and is then
+        // none.
+        let active = |x: f64| x.max(0.0);
         Ok(ModalRadiation {
-            power: whole.power(),
-            power_axial: a.power(),
-            power_radial: r.power(),
-            efficiency: whole.efficiency(),
-            efficiency_axial: a.efficiency(),
-            efficiency_radial: r.efficiency(),
+            power: active(whole.power()),
+            power_axial: active(a.power()),
+            power_radial: active(r.power()),
+            efficiency: active(whole.efficiency()),
+            efficiency_axial: active(a.efficiency()),
+            efficiency_radial: active(r.efficiency()),
         })
     }
 }

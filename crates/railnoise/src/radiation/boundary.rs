@@ -157,8 +157,16 @@ where
 }
 
 /// Elements no longer than `max_length` on the polyline `points` (closed: back to the first
-/// vertex), keeping its corners (and both ends when open).
-pub(crate) fn mesh(points: &[[f64; 2]], closed: bool, max_length: f64) -> Vec<Element> {
+/// vertex), keeping its corners (and both ends when open). `graded` halves the element at
+/// each end of a span between corners twice (h/4, h/4, h/2): the pressure is singular at a
+/// corner, and a uniform mesh converges only to first order there (docs/radiation.md, the
+/// wheel).
+pub(crate) fn mesh(
+    points: &[[f64; 2]],
+    closed: bool,
+    max_length: f64,
+    graded: bool,
+) -> Vec<Element> {
     let arc = arc_lengths(points, closed);
     let n = points.len();
     let mut breaks: Vec<usize> = (0..n).filter(|&i| is_corner(points, closed, i)).collect();
@@ -189,9 +197,16 @@ pub(crate) fn mesh(points: &[[f64; 2]], closed: bool, max_length: f64) -> Vec<El
         // Arc lengths past the end wrap round a closed outline (they never do on an open one).
         let point_at =
             |s: f64| point_on(points, &arc, closed, if s > total { s - total } else { s });
-        for j in 0..count {
-            let a = s0 + (s1 - s0) * j as f64 / count as f64;
-            let b = s0 + (s1 - s0) * (j + 1) as f64 / count as f64;
+        let mut cuts: Vec<f64> = (0..=count)
+            .map(|j| s0 + (s1 - s0) * j as f64 / count as f64)
+            .collect();
+        if graded && count >= 2 {
+            let h = (s1 - s0) / count as f64;
+            cuts.splice(0..1, [s0, s0 + 0.25 * h, s0 + 0.5 * h]);
+            cuts.splice(cuts.len() - 1.., [s1 - 0.5 * h, s1 - 0.25 * h, s1]);
+        }
+        for w in cuts.windows(2) {
+            let (a, b) = (w[0], w[1]);
             let mid = 0.5 * (a + b);
             elements.push(Element {
                 start: point_at(a),
@@ -319,7 +334,7 @@ mod tests {
 
     #[test]
     fn a_square_keeps_its_corners_and_normals_point_out() {
-        let elements = mesh(&square(), true, 0.3);
+        let elements = mesh(&square(), true, 0.3, false);
         // Four sides of length 1 in ceil(1/0.3) = 4 elements each.
         assert_eq!(elements.len(), 16);
         let perimeter: f64 = elements.iter().map(Element::length).sum();
@@ -342,7 +357,7 @@ mod tests {
 
     #[test]
     fn interior_points_are_inside_and_apart() {
-        let elements = mesh(&square(), true, 0.1);
+        let elements = mesh(&square(), true, 0.1, false);
         let points = interior_points(&square(), &elements, 8, 0.0);
         assert_eq!(points.len(), 8);
         for p in &points {

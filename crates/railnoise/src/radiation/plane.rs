@@ -136,7 +136,7 @@ impl PlaneRadiator {
             section.perimeter(),
             options.min_elements,
         )?;
-        let elements = mesh(section.vertices(), true, size);
+        let elements = mesh(section.vertices(), true, size, false);
         let chief = interior_points(
             section.vertices(),
             &elements,

@@ -103,15 +103,63 @@ impl RingKernel {
     /// highest order [rad]: 5 radians of either per 8-point panel, where the Gauss error of
     /// e^{iΔt} is Δ¹⁶ (8!)⁴/(17 (16!)³) ≈ 3e-12.
     fn longest_panel(&self, x: [f64; 2], y: [f64; 2]) -> f64 {
-        let highest = *self.orders.last().expect("orders") as f64;
-        5.0 / (self.k * (x[0] * y[0]).sqrt()).max(highest).max(1.0)
+        self.longest_panel_at((x[0] * y[0]).sqrt())
     }
 
-    /// Adds `weight` × the ring kernels (G_n, H_n) times r_y (per unit meridian length at y).
+    /// [`Self::longest_panel`] for √(r_x r_y) = `scale`.
+    fn longest_panel_at(&self, scale: f64) -> f64 {
+        let highest = *self.orders.last().expect("orders") as f64;
+        5.0 / (self.k * scale).max(highest).max(1.0)
+    }
+
+    /// Adds `weight` × the ring kernels (G_n, H_n) times r_y (per unit meridian length at y):
+    /// by the trapezoidal rule when the ring is far enough for it to be the cheaper, else on
+    /// graded panels.
     fn ring(&self, out: &mut [Pair], x: [f64; 2], y: [f64; 2], normal: [f64; 2], weight: f64) {
         let d = (x[0] - y[0]).hypot(x[1] - y[1]);
-        let width = d / (x[0] * y[0]).sqrt().max(f64::MIN_POSITIVE);
-        self.over_phi(out, x, y, normal, 0.0, width, 2.0 * y[0] * weight);
+        let scale = (x[0] * y[0]).sqrt().max(f64::MIN_POSITIVE);
+        let width = d / scale;
+        match self.trapezoid_intervals(width, scale) {
+            Some(m) => self.trapezoid(out, x, y, normal, m, 2.0 * y[0] * weight),
+            None => self.over_phi(out, x, y, normal, 0.0, width, 2.0 * y[0] * weight),
+        }
+    }
+
+    /// Intervals of the trapezoidal rule on [0, π] for a ring at distance `width` × `scale`
+    /// (scale = √(r_x r_y)), or `None` when the panels need fewer samples. The integrand is
+    /// 2π-periodic and even, so the rule with M intervals on [0, π] is the 2M-point rule on
+    /// the circle, exact for cosines of degree below 2M, and its error falls as e^{−2Ma} past
+    /// the integrand's bandwidth, a = 2 asinh(width/2) the half-width of its strip of
+    /// analyticity (R = 0 at φ = ±ia). The bandwidth is the phase rate, at most k·scale, plus
+    /// the highest order; 1.2 × it + 10 + 28/a puts the error below 1e-13 (a test), where the panels' is up to
+    /// 5e-10.
+    fn trapezoid_intervals(&self, width: f64, scale: f64) -> Option<usize> {
+        let a = 2.0 * (0.5 * width).asinh();
+        if a < 0.05 {
+            return None;
+        }
+        let highest = *self.orders.last().expect("orders") as f64;
+        let bandwidth = self.k * scale + highest;
+        let points = (0.5 * (1.2 * bandwidth + 10.0 + 28.0 / a)).ceil() as usize;
+        let panels = (std::f64::consts::PI / self.longest_panel_at(scale)).ceil() as usize;
+        (points < panels * self.rule.nodes.len()).then_some(points.max(2))
+    }
+
+    /// Adds `weight` × ∫₀^π of the point kernel dφ by the trapezoidal rule of `m` intervals.
+    fn trapezoid(
+        &self,
+        out: &mut [Pair],
+        x: [f64; 2],
+        y: [f64; 2],
+        normal: [f64; 2],
+        m: usize,
+        weight: f64,
+    ) {
+        let h = std::f64::consts::PI / m as f64;
+        for j in 0..=m {
+            let end = if j == 0 || j == m { 0.5 } else { 1.0 };
+            self.add_point(out, x, y, normal, h * j as f64, weight * h * end);
+        }
     }
 
     /// Adds `weight` × ∫ from `start` to π of the point kernel dφ, on panels growing
@@ -236,10 +284,53 @@ mod tests {
         );
     }
 
+    /// Wheel-sized rings from near (across a 28 mm web, a = 0.07) to far, wavenumbers up to 10 kHz in air, orders
+    /// to 10: the rule chosen, against the same rule with 4000 intervals (exact to round-off).
+    #[test]
+    fn the_trapezoidal_rule_is_exact_to_round_off_wherever_it_is_used() {
+        let orders: Vec<usize> = (0..=10).collect();
+        let zero = [Complex64::new(0.0, 0.0); 2];
+        let mut used = 0;
+        for k in [1.0, 20.0, 80.0, 183.0] {
+            let kernel = RingKernel::new(k, &orders);
+            let pairs: [([f64; 2], [f64; 2]); 5] = [
+                ([0.4, 0.0], [0.4, 0.13]),
+                ([0.4, 0.0], [0.4, 0.028]),
+                ([0.45, 0.02], [0.2, -0.05]),
+                ([0.12, 0.08], [0.46, 0.0]),
+                ([0.3, 0.0], [0.3, 0.6]),
+            ];
+            for (x, y) in pairs {
+                let scale = (x[0] * y[0]).sqrt();
+                let width = (x[0] - y[0]).hypot(x[1] - y[1]) / scale;
+                let Some(m) = kernel.trapezoid_intervals(width, scale) else {
+                    continue;
+                };
+                used += 1;
+                let (mut chosen, mut exact) = (vec![zero; 11], vec![zero; 11]);
+                kernel.trapezoid(&mut chosen, x, y, [0.6, 0.8], m, 1.0);
+                kernel.trapezoid(&mut exact, x, y, [0.6, 0.8], 4000, 1.0);
+                let size = exact.iter().flatten().map(|v| v.norm()).fold(0.0, f64::max);
+                for (o, (c, e)) in chosen.iter().zip(&exact).enumerate() {
+                    for layer in 0..2 {
+                        let error = (c[layer] - e[layer]).norm() / size;
+                        // Round-off of ~100 terms, and a rule margin of 1e-13.
+                        assert!(error < 1e-12, "k {k}, {x:?}–{y:?}, order {o}: {error:e}");
+                    }
+                }
+            }
+        }
+        assert!(
+            used >= 12,
+            "the trapezoidal rule was used in {used} cases only"
+        );
+    }
+
     #[test]
     fn orders_computed_together_equal_orders_computed_alone() {
-        // Together the φ panels follow the highest order; alone, each order's own. Both
-        // resolve the integrand, so they agree to the quadrature's accuracy, ~1e-10.
+        // Together the φ rules follow the highest order; alone, each order's own, and one may
+        // take the panels where the other takes the trapezoidal rule. The panels are accurate
+        // to 5e-10 (against a 4000-interval trapezoidal rule), so the two agree to 1e-9.
         let (x, a, b) = ([0.5, 0.1], [0.45, 0.3], [0.3, 0.4]);
         let orders = [0, 1, 3, 6];
         let together = RingKernel::new(20.0, &orders);
@@ -250,7 +341,7 @@ mod tests {
             RingKernel::new(20.0, &[order]).element(&mut one, x, a, b, 0);
             for layer in 0..2 {
                 let error = (one[0][layer] - pair[layer]).norm() / one[0][layer].norm();
-                assert!(error < 1e-10, "order {order}, layer {layer}: {error:e}");
+                assert!(error < 1e-9, "order {order}, layer {layer}: {error:e}");
             }
         }
     }

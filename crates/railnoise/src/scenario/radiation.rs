@@ -48,6 +48,10 @@ pub struct RadiationSpec {
     /// default the UIC 60 section.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_outline_file: Option<String>,
+    /// The wheel's modal radiation computed before (`radiation.json`, written by
+    /// `railnoise radiation`), relative to the scenario file; default computed afresh.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radiation_file: Option<String>,
 }
 
 impl RadiationSpec {

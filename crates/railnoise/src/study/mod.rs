@@ -9,7 +9,8 @@
 //! * [`HistoryRows`] chooses which steps of a time history an output keeps.
 //! * [`hybrid_study`] runs the hybrid check of section 5.3 on a scenario's models or the paper's.
 //! * [`rail_radiation`] and [`sleeper_radiation`] tabulate the radiation efficiencies of the
-//!   track per band.
+//!   track per band; [`wheel_radiation`] that of every wheel mode, cached as a
+//!   [`WheelRadiationTable`].
 //!
 //! The command-line tool and the Python package are argument parsing, files and plots over
 //! these functions; every number they write comes from here.
@@ -43,6 +44,7 @@ mod radiation;
 mod rows;
 mod summary;
 mod sweep;
+mod wheel_radiation;
 
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 pub use outcome::{
@@ -56,6 +58,9 @@ pub use radiation::{
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
 pub use sweep::{sweep, SweepPoint};
+pub use wheel_radiation::{
+    wheel_meridian, wheel_radiation, ModeKey, WheelRadiationRow, WheelRadiationTable,
+};
 
 /// `f` over `items`, in order: in parallel with the `parallel` feature, else one by one.
 fn map_in_order<T: Sync, R: Send>(
