@@ -13,6 +13,8 @@ pub enum Template {
     Track,
     /// A finite-element wheel for `wheel-modes` (the UIC 920 mm preset).
     WheelModes,
+    /// The air and the radiators for `radiation`.
+    Radiation,
 }
 
 impl Template {
@@ -24,6 +26,7 @@ impl Template {
             Template::Contact => include_str!("../templates/contact.toml"),
             Template::Track => include_str!("../templates/track.toml"),
             Template::WheelModes => include_str!("../templates/wheel-modes.toml"),
+            Template::Radiation => include_str!("../templates/radiation.toml"),
         }
     }
 }

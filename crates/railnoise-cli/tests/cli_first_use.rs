@@ -229,17 +229,22 @@ fn uncommented(template: &str) -> String {
 }
 
 #[test]
-fn the_track_and_wheel_modes_templates_run_with_every_key_uncommented() {
+fn the_track_wheel_modes_and_radiation_templates_run_with_every_key_uncommented() {
     let dir = tempfile::tempdir().unwrap();
-    for (which, command) in [("track", "track"), ("wheel-modes", "wheel-modes")] {
+    // The radiation template has no wheel keys: its wheel is the preset, run elsewhere.
+    for (which, extra) in [
+        ("track", None),
+        ("wheel-modes", None),
+        ("radiation", Some("--skip-wheel")),
+    ] {
         let template = stdout_of(&["template", which], dir.path());
         for (name, text) in [("t", template.clone()), ("u", uncommented(&template))] {
             let file = format!("{which}-{name}.toml");
             std::fs::write(dir.path().join(&file), text).unwrap();
-            stdout_of(
-                &[command, &file, "--out", &format!("{which}-{name}")],
-                dir.path(),
-            );
+            let out = format!("{which}-{name}");
+            let mut args = vec![which, &file, "--out", &out];
+            args.extend(extra);
+            stdout_of(&args, dir.path());
         }
     }
 }

@@ -191,3 +191,18 @@ fn a_wheel_without_its_surface_shapes_cannot_radiate() {
         "{error}"
     );
 }
+
+/// A mesh the dense solver cannot hold is refused before any matrix is made (here 1.6
+/// million elements, 16 × 1e5 on the meridian at low frequency).
+#[test]
+fn a_mesh_beyond_the_solver_is_refused_before_it_is_built() {
+    let wheel = axial_modes(&preset_wheel(), &[2]);
+    let error = wheel_radiation(&wheel, &settings(1e5), &radiation_bands(), &|| {}).unwrap_err();
+    assert!(
+        matches!(error, Error::RadiatingBoundary { .. })
+            && error
+                .to_string()
+                .contains("more than the 2500 the dense solver takes"),
+        "{error}"
+    );
+}

@@ -67,7 +67,8 @@ impl Element {
 /// least `min_elements` on a boundary of `length` [m].
 ///
 /// # Errors
-/// [`Error::OutOfRange`] for fewer than 3 elements per wavelength (or NaN).
+/// [`Error::OutOfRange`] for fewer than 3 elements per wavelength (or NaN);
+/// [`Error::RadiatingBoundary`] for more than [`MAX_ELEMENTS`] elements.
 pub(crate) fn element_size(
     k: f64,
     elements_per_wavelength: f64,
@@ -86,9 +87,28 @@ pub(crate) fn element_size(
             },
         });
     }
-    Ok((std::f64::consts::TAU / k / elements_per_wavelength)
-        .min(length / min_elements.max(3) as f64))
+    let size = (std::f64::consts::TAU / k / elements_per_wavelength)
+        .min(length / min_elements.max(3) as f64);
+    let count = length / size;
+    if count > MAX_ELEMENTS as f64 {
+        return Err(Error::RadiatingBoundary {
+            reason: format!(
+                "{count:.0} elements of {:.3} mm on a boundary of {length:.3} m \
+                 (elements_per_wavelength = {elements_per_wavelength} at a wavelength of \
+                 {:.1} mm) are more than the {MAX_ELEMENTS} the dense solver takes; lower \
+                 elements_per_wavelength",
+                size * 1e3,
+                std::f64::consts::TAU / k * 1e3,
+            ),
+        });
+    }
+    Ok(size)
 }
+
+/// Most boundary elements of one mesh: dense complex matrices of 2500² take 100 MB each (a
+/// wheel factors two per circumferential order), and their factorisation about a minute. The
+/// defaults use at most 530 (the wheel at 10 kHz).
+pub const MAX_ELEMENTS: usize = 2500;
 
 /// Distance from `p` to the segment a–b [m].
 pub(crate) fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {

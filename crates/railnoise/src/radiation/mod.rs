@@ -41,7 +41,7 @@ mod special;
 mod uic60;
 
 pub use axisymmetric::{AxisymmetricOptions, Meridian, ModalRadiation, RingField, RingRadiator};
-pub use boundary::Element;
+pub use boundary::{Element, MAX_ELEMENTS};
 pub use exact::{cylinder_efficiency, sphere_efficiency};
 pub use medium::Medium;
 pub use piston::{circular_piston_efficiency, rectangular_piston_efficiency};
