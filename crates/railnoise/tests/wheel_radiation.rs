@@ -106,6 +106,11 @@ fn the_wheel_conserves_energy_between_its_surface_and_the_far_field() {
             let normal: Vec<Complex64> = axial.iter().zip(&radial).map(|(a, r)| a + r).collect();
             let field = radiator.solve(&normal).unwrap();
             let (surface, far) = (field.power(), field.far_field_power());
+            println!(
+                "{:?} n = 2, {frequency} Hz: far field {:+.3} % of the surface power",
+                mode.family,
+                100.0 * (far / surface - 1.0)
+            );
             assert!(
                 (surface / far - 1.0).abs() < 5e-3,
                 "{:?} at {frequency} Hz: {surface:e} W vs {far:e} W",
