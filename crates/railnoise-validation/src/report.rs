@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 
 use crate::claim::{failures, Claim};
-use crate::{impact, spectra, track, wheel_modes};
+use crate::{impact, radiation, spectra, track, wheel_modes};
 
 /// The command that regenerates the documents, as the documents and the tests name it.
 pub const REGENERATE: &str = "cargo run --release -p railnoise-validation -- --out docs";
@@ -38,7 +38,12 @@ fn preamble(claims: &[Claim]) -> String {
 
 /// Computes every section and renders the documents in memory.
 pub fn generate() -> Result<Report> {
-    let sections = [impact::section()?, track::section()?, spectra::section()?];
+    let sections = [
+        impact::section()?,
+        track::section()?,
+        spectra::section()?,
+        radiation::section()?,
+    ];
     let claims: Vec<Claim> = sections.iter().flat_map(|s| s.claims.clone()).collect();
     let mut text = preamble(&claims);
     for section in &sections {
