@@ -8,6 +8,7 @@
 //! roughness spectrum, for any wheel and track model.
 
 mod balance;
+mod coupled;
 mod hermite;
 mod kernel;
 mod monitor;
@@ -21,6 +22,7 @@ mod system;
 mod time_step;
 mod work;
 
+pub use coupled::{ContactReceptances, CoupledResponse, Receptance2};
 pub use history::TimeHistory;
 pub use linear::{LinearInteraction, LinearResponse, Receptances};
 pub use settle::{LINEAR_TAIL_FRACTION, SETTLED_FORCE_FRACTION};

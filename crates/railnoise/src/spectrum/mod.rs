@@ -1,5 +1,6 @@
 //! Signal processing that knows no physics: the Fourier series of a periodic record,
-//! one-third-octave bands, levels in decibels, the A-weighting and log frequency axes.
+//! one-third-octave bands, levels in decibels, the A-weighting, log frequency axes, and band
+//! means of sharply peaked functions ([`band_mean`]).
 //!
 //! # Conventions (stated once, for the whole crate)
 //!
@@ -32,12 +33,14 @@
 //!
 //! **A-weighting.** IEC 61672-1:2013 Annex E ([`a_weighting_db`]).
 
+mod adaptive;
 mod axis;
 mod bands;
 mod fourier;
 mod levels;
 mod weighting;
 
+pub use adaptive::{band_mean, Peak};
 pub use axis::log_spaced;
 pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
 pub use fourier::LineSpectrum;
