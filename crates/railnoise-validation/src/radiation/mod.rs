@@ -289,21 +289,24 @@ fn sphere(
             )
         })
         .collect();
-    claims.push(
-        Claim::new(
-            "4.1-sphere-closed-form-digits",
-            "spec, Junger and Feit §10.2",
-            "the quoted σ₀ and σ₁ at ka = 0.5, 1, 2 are σₙ = 1/((ka)²|hₙ′(ka)|²) to four digits",
-        )
-        .holds(
-            digits_hold,
-            "all six within half a unit of the fourth digit",
-            "four digits quoted: half a unit of the last",
-        ),
-    );
+    claims.push(digits_claim(
+        "4.1-sphere-closed-form-digits",
+        "spec, Junger and Feit §10.2",
+        "the quoted σ₀ and σ₁ at ka = 0.5, 1, 2 are σₙ = 1/((ka)²|hₙ′(ka)|²) to four digits",
+        digits_hold,
+    ));
     s.claims(claims);
     s.push("\n");
     Ok(())
+}
+
+/// That the six quoted four-digit values are the closed form rounded.
+fn digits_claim(id: &'static str, source: &'static str, statement: &str, holds: bool) -> Claim {
+    Claim::new(id, source, statement).holds(
+        holds,
+        "all six within half a unit of the fourth digit",
+        "four digits quoted: half a unit of the last",
+    )
 }
 
 /// σ of the cylinder mode cos nθ by the 2D BEM.
@@ -367,18 +370,12 @@ fn cylinder(s: &mut Section, medium: &Medium) -> Result<()> {
             ),
         );
     }
-    claims.push(
-        Claim::new(
-            "4.2-cylinder-closed-form-digits",
-            "spec, Junger and Feit §4.2",
-            "the quoted σ₀ and σ₁ are σₙ = 2/(π ka |Hₙ′(ka)|²) to four digits",
-        )
-        .holds(
-            digits_hold,
-            "all six within half a unit of the fourth digit",
-            "four digits quoted: half a unit of the last",
-        ),
-    );
+    claims.push(digits_claim(
+        "4.2-cylinder-closed-form-digits",
+        "spec, Junger and Feit §4.2",
+        "the quoted σ₀ and σ₁ are σₙ = 2/(π ka |Hₙ′(ka)|²) to four digits",
+        digits_hold,
+    ));
     s.claims(claims);
     s.push("\n");
     Ok(())
