@@ -9,11 +9,14 @@
 //!    from an axisymmetric finite-element model;
 //! 4. [`contact`]: Hertzian contact with loss of contact (eq. 8c), linearised for eq. (9);
 //! 5. [`interaction`]: the coupled system of eq. (8) integrated over a wheel revolution, and
-//!    the linear frequency-domain interaction of eq. (9);
+//!    the linear frequency-domain interaction of eq. (9), vertical and in its 2 × 2
+//!    vertical/lateral form;
 //! 6. [`spectrum`]: the force of a revolution as a line spectrum, one-third octaves, dB;
 //! 7. [`roughness`]: the equivalent roughness of eq. (10), the input of a noise model;
 //! 8. [`hybrid`]: the hybrid method checked against direct integration (section 5.3);
-//! 9. [`radiation`]: radiation efficiencies of the rail, sleeper and wheel by boundary elements.
+//! 9. [`radiation`]: radiation efficiencies of the rail, sleeper and wheel by boundary elements;
+//! 10. [`vibration`]: the bodies' responses to the contact force and their sound power (the
+//!     finite-element wheel so far).
 //!
 //! [`study`] is the pipeline every front end calls (a case → response → spectra → levels, sweeps
 //! over speeds and loads, the hybrid check); [`paper`] holds the paper's cases; [`scenario`]
@@ -58,6 +61,7 @@ pub mod spectrum;
 pub mod study;
 pub mod track;
 pub mod units;
+pub mod vibration;
 pub mod wheel;
 
 pub use error::{Error, Result};
