@@ -143,7 +143,7 @@ impl ContactGeometry {
         self.validate()?;
         let a = 0.5 / self.wheel_radius;
         let b = 0.5 * (1.0 / self.wheel_transverse_radius + 1.0 / self.rail_head_transverse_radius);
-        let modulus = self.youngs_modulus / (2.0 * (1.0 - self.poisson_ratio * self.poisson_ratio));
+        let modulus = self.reduced_modulus();
         let constant = match self.method {
             HertzMethod::EquivalentSphere => {
                 let equivalent_radius = 0.5 / (a * b).sqrt();
@@ -152,6 +152,50 @@ impl ContactGeometry {
             HertzMethod::Elliptic => elliptic_constant(a.min(b), a.max(b), modulus),
         };
         HertzContact::new(constant)
+    }
+
+    /// Semi-axes of Hertz's contact ellipse under a load W [N]: (along the rail, across it)
+    /// [m], whatever [`ContactGeometry::method`] says about C_H.
+    ///
+    /// With relative curvatures A ≤ B (the smaller along the major axis) and the eccentricity e
+    /// of [`ContactGeometry::hertz_contact`], Johnson's eqs. (3.64)–(3.66) give
+    /// p₀ = A E* G a²/b and W = (2/3)π a b p₀, so the major semi-axis is
+    /// a = [3W / (2π A E* G)]^{1/3} with G = e²/(K(e) − E(e)), and the minor b = a √(1 − e²).
+    /// For equal curvatures (G → 4/π) this is the circle a = (3WR/4E*)^{1/3}, R = 1/(2A)
+    /// (Johnson, eq. 4.22). For the paper's geometry (0.46 m wheel on a 0.3 m crown) at 100 kN,
+    /// 7.16 mm along the rail and 5.39 mm across.
+    ///
+    /// # Errors
+    /// As for [`ContactGeometry::hertz_contact`]; a non-positive load.
+    pub fn semi_axes(&self, load: f64) -> Result<(f64, f64)> {
+        self.validate()?;
+        require_positive("load", load, Unit::N)?;
+        let along = 0.5 / self.wheel_radius;
+        let across =
+            0.5 * (1.0 / self.wheel_transverse_radius + 1.0 / self.rail_head_transverse_radius);
+        let (small, large) = (along.min(across), along.max(across));
+        let e = eccentricity(large / small);
+        let (k, big_e) = complete_integrals(e);
+        // K − E ≈ (π/4) e² cancels as e → 0: there G = (4/π)/(1 + 3e²/8) + O(e⁴) instead.
+        let g = if e < 1e-3 {
+            4.0 / std::f64::consts::PI / (1.0 + 0.375 * e * e)
+        } else {
+            e * e / (k - big_e)
+        };
+        let major =
+            (3.0 * load / (2.0 * std::f64::consts::PI * small * self.reduced_modulus() * g)).cbrt();
+        let minor = major * (1.0 - e * e).sqrt();
+        // The major axis lies along the direction of the smaller relative curvature.
+        Ok(if along <= across {
+            (major, minor)
+        } else {
+            (minor, major)
+        })
+    }
+
+    /// E* = E/(2(1 − ν²)) for two bodies of the same steel (Johnson, eq. 4.22) [Pa].
+    fn reduced_modulus(&self) -> f64 {
+        self.youngs_modulus / (2.0 * (1.0 - self.poisson_ratio * self.poisson_ratio))
     }
 
     fn validate(&self) -> Result<()> {
@@ -187,6 +231,19 @@ fn elliptic_constant(a: f64, b: f64, modulus: f64) -> f64 {
     if ratio < 1.0 + 1e-9 {
         return 4.0 / 3.0 * modulus * (0.5 / a).sqrt();
     }
+    let e = eccentricity(ratio);
+    let (k, big_e) = complete_integrals(e);
+    let g = e * e / (k - big_e);
+    2.0 * std::f64::consts::PI / 3.0 * modulus / (k.powf(1.5) * (a * g).sqrt())
+}
+
+/// The eccentricity e of the contact ellipse for a ratio B/A ≥ 1 of the relative curvatures:
+/// the root of B/A = [(a/b)² E(e) − K(e)] / [K(e) − E(e)] (Johnson, eq. 3.64 over 3.65),
+/// 0 for equal curvatures.
+fn eccentricity(ratio: f64) -> f64 {
+    if ratio < 1.0 + 1e-9 {
+        return 0.0;
+    }
     let curvature_ratio = |e: f64| {
         let (k, big_e) = complete_integrals(e);
         (big_e / (1.0 - e * e) - k) / (k - big_e)
@@ -201,10 +258,32 @@ fn elliptic_constant(a: f64, b: f64, modulus: f64) -> f64 {
             high = mid;
         }
     }
-    let e = 0.5 * (low + high);
-    let (k, big_e) = complete_integrals(e);
-    let g = e * e / (k - big_e);
-    2.0 * std::f64::consts::PI / 3.0 * modulus / (k.powf(1.5) * (a * g).sqrt())
+    0.5 * (low + high)
+}
+
+/// The semi-axis along the rail of the Hertz contact ellipse [m] of a wheel of rolling radius
+/// R [m] with a cylindrical tread on a railhead of crown radius R_rail [m] under a load W [N],
+/// both of steel (E [Pa], ν): [`ContactGeometry::semi_axes`]. For a fixed crown radius it
+/// grows as W^{1/3} and, nearly, as R^{2/3}: the length that sets the contact filter (k a).
+///
+/// # Errors
+/// Non-positive load, radii or modulus, a Poisson's ratio outside (0, 0.5).
+pub fn contact_half_length(
+    load: f64,
+    wheel_radius: f64,
+    rail_head_radius: f64,
+    youngs_modulus: f64,
+    poisson_ratio: f64,
+) -> Result<f64> {
+    let geometry = ContactGeometry {
+        wheel_radius,
+        wheel_transverse_radius: f64::INFINITY,
+        rail_head_transverse_radius: rail_head_radius,
+        youngs_modulus,
+        poisson_ratio,
+        method: HertzMethod::Elliptic,
+    };
+    Ok(geometry.semi_axes(load)?.0)
 }
 
 #[cfg(test)]
@@ -256,6 +335,50 @@ mod tests {
         assert!(
             (nearly / circular - 1.0).abs() < 1e-3,
             "{nearly} vs {circular}"
+        );
+    }
+
+    #[test]
+    fn the_ellipse_carries_the_load_its_constant_says() {
+        // Two routes to the same compression: δ = (W/C_H)^{2/3} from the constant, and
+        // δ = A G a² K(e) from the semi-axes (Johnson, eq. 3.66 with p₀ = A E* G a²/b).
+        // They share only the eccentricity, so agreement to rounding checks a and b.
+        let mut geometry = ContactGeometry::wu_thompson_2002();
+        geometry.method = HertzMethod::Elliptic;
+        let load = 100e3;
+        let (along, across) = geometry.semi_axes(load).unwrap();
+        let from_constant = geometry.hertz_contact().unwrap().static_compression(load);
+        let e = (1.0 - (across / along).powi(2)).sqrt();
+        let (k, big_e) = complete_integrals(e);
+        let from_axes = 0.5 / geometry.wheel_radius * e * e / (k - big_e) * along * along * k;
+        assert!(
+            (from_axes / from_constant - 1.0).abs() < 1e-9,
+            "{from_axes} vs {from_constant}"
+        );
+        // The numbers the doc comment quotes, to its 0.01 mm.
+        assert!(
+            (along - 7.16e-3).abs() < 5e-6 && (across - 5.39e-3).abs() < 5e-6,
+            "{along} {across}"
+        );
+        // W^{1/3} exactly, at a fixed geometry.
+        let double = geometry.semi_axes(2.0 * load).unwrap().0;
+        assert!((double / along - 2f64.cbrt()).abs() < 1e-12);
+        assert_eq!(
+            contact_half_length(load, 0.46, 0.3, 210e9, 0.3).unwrap(),
+            along
+        );
+    }
+
+    #[test]
+    fn equal_curvatures_give_the_circle_of_johnson_4_22() {
+        let mut geometry = ContactGeometry::wu_thompson_2002();
+        geometry.rail_head_transverse_radius = geometry.wheel_radius;
+        let (along, across) = geometry.semi_axes(50e3).unwrap();
+        let circle =
+            (3.0 * 50e3 * geometry.wheel_radius / (4.0 * geometry.reduced_modulus())).cbrt();
+        assert!(
+            (along / circle - 1.0).abs() < 1e-12 && along == across,
+            "{along} {circle}"
         );
     }
 
