@@ -44,9 +44,11 @@ pub use axisymmetric::{AxisymmetricOptions, Meridian, ModalRadiation, RingField,
 pub use boundary::{Element, MAX_ELEMENTS};
 pub use exact::{cylinder_efficiency, sphere_efficiency};
 pub use medium::Medium;
+// The contact filter averages over wavenumber bands with the same rules.
 pub use piston::{circular_piston_efficiency, rectangular_piston_efficiency};
 pub use plane::{
     rigid_body_efficiencies, PlaneField, PlaneOptions, PlaneRadiator, RigidBodyEfficiency,
 };
+pub(crate) use quadrature::GaussRule;
 pub use section::Section;
 pub use uic60::{outline_from_csv, uic60_outline, UIC60_OUTLINE_CSV};
