@@ -24,7 +24,7 @@
 //!
 //! The k a scaling reproduces the table's own 25 kN and 100 kN columns (920 mm wheel) to
 //! 0.99 dB and 0.80 dB at worst over its 35 bands, and its 360 mm and 680 mm columns (50 kN)
-//! to 0.81 dB, with the Hertz ellipse of a UIC 60 crown (0.3 m); see the tests and
+//! to 0.81 dB and 0.82 dB, with the Hertz ellipse of a UIC 60 crown (0.3 m); see the tests and
 //! `docs/rolling-noise-inputs.md`.
 
 use std::sync::OnceLock;
@@ -248,7 +248,8 @@ mod tests {
     #[test]
     fn scaling_to_other_wheels_uses_the_ellipse() {
         // The table's 360 mm and 680 mm columns (50 kN) follow from the axis along the rail of
-        // Hertz's ellipse on a 0.3 m crown to 0.81 dB; same 1 dB bound as for the loads.
+        // Hertz's ellipse on a 0.3 m crown to 0.810 and 0.815 dB; bounded at 0.85 dB so that the
+        // docs' numbers stay true (the acceptance bound is 1 dB, as for the loads).
         for (column, radius) in [
             ("A3_load50kN_D360mm_dB", 0.18),
             ("A3_load50kN_D680mm_dB", 0.34),

@@ -1,7 +1,7 @@
 //! Roughness spectra in one-third-octave wavelength bands and their re-binning into frequency
 //! bands at a speed (conventions in the [module doc](crate::roughness)).
 
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::contact::{ContactFilter, ContactPatch};
 use crate::error::{Error, Result};
@@ -17,8 +17,9 @@ const SNAP_TOLERANCE_BANDS: f64 = 0.25;
 ///
 /// Band j has the exact centre λ_j = 10^{j/10} mm and edges λ_j G^{±1/6}, G = 10^{3/10}
 /// ([`OCTAVE_RATIO`]); the bands are held from the longest wavelength to the shortest, each at
-/// most once.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// most once. Built only through [`RoughnessSpectrum::new`] and
+/// [`RoughnessSpectrum::from_csv`], which check that (serialisable for outputs, not read back).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RoughnessSpectrum {
     /// Band numbers j, decreasing (wavelength decreasing).
     bands: Vec<i32>,

@@ -18,7 +18,7 @@ pub const WHEEL_ROUGHNESS_CSV: &str =
 /// CNOSSOS-EU rail roughness L_r,TR (Table G-1b as replaced by (EU) 2021/1226), dB re 1 µm,
 /// as transcribed by NoiseModelling (commit 35d2da1b); the first line names the source. The
 /// 'average network' column is the 2021 one, in force (checked against the Official Journal
-/// text, `/work/shared/data/README.md` of the project's data).
+/// text, as the README of the project's shared data records).
 pub const RAIL_ROUGHNESS_CSV: &str = include_str!("../../data/cnossos_rail_roughness_Lr_TR.csv");
 
 /// The wavelength tables of the CNOSSOS-EU source-module catalogues of 2015 (European
@@ -149,7 +149,7 @@ mod tests {
             assert_eq!(wavelengths.len(), 32);
             // 10^{30/10} mm and 10^{−1/10} mm exactly (to rounding of the powers).
             assert!(
-                (wavelengths[0] / 1.0 - 1.0).abs() < 1e-12
+                (wavelengths[0] - 1.0).abs() < 1e-12
                     && (wavelengths[31] / 0.794_328_234_7e-3 - 1.0).abs() < 1e-9
             );
             assert_eq!(spectrum.wavelengths(), spectra[0].wavelengths());
