@@ -85,14 +85,20 @@ impl ContactPatch {
     }
 }
 
-/// Which contact filter to apply (see the [module](self) for each).
+/// Which contact filter to apply. Each is a level in dB (≤ 0) added to the roughness of a
+/// band, a function of k a (k = 2π/λ, a = [`ContactPatch::half_length`]); the formulas and
+/// their sources are on the variants and in `docs/rolling-noise-inputs.md`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]
 pub enum ContactFilter {
-    /// CNOSSOS-EU Table G-2 (A3), scaled by k a from its 50 kN / 920 mm column.
+    /// CNOSSOS-EU Table G-2 (A3) as amended by (EU) 2021/1226, scaled by k a from its
+    /// 50 kN / 920 mm column: at λ the column's value at λ a_ref/a, interpolated in ln λ,
+    /// ends held; a band takes the value at its centre wavelength.
     Cnossos,
-    /// [2 J₁(ka)/(ka)]², band-averaged.
+    /// |H(ka)|² = [2 J₁(ka)/(ka)]², the mean of a roughness wave over a circular patch of
+    /// radius a (Remington 1987), averaged linearly in wavenumber over a band by 16-point
+    /// Gauss–Legendre.
     Analytic,
     /// No filter: 0 dB.
     None,
