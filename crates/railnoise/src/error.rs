@@ -103,7 +103,7 @@ pub enum Error {
         /// What disagrees, with the numbers.
         message: String,
     },
-    /// A sampled profile (CSV) cannot be used.
+    /// A sampled profile or a roughness spectrum (CSV) cannot be used.
     #[error("{source_name}, line {line}: {message}")]
     Profile {
         /// Where the profile came from (a file name).
