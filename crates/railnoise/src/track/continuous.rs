@@ -151,6 +151,24 @@ impl TrackParameters {
 
     /// Dynamic stiffness of the foundation per unit length K(ω) [N/m²] at `frequency_hz`.
     pub fn foundation_stiffness(&self, frequency_hz: f64) -> Complex64 {
+        let (pad, below_pad) = self.foundation_layers(frequency_hz);
+        // Pad in series with (ballast − sleeper inertia): the sleeper moves with the force
+        // that passes through the pad.
+        conjugate_if_negative(pad * below_pad / (pad + below_pad), frequency_hz)
+    }
+
+    /// Sleeper displacement per unit rail displacement above it, w_s / w [-], at
+    /// `frequency_hz`: the force through the pad k_p (w − w_s) drives the ballast and sleeper
+    /// mass, (k_b − m_s ω²) w_s, so w_s / w = k_p / (k_p + k_b − m_s ω²) (m_s = 0 for
+    /// [`Foundation::Winkler`], whose massless sleeper still sits between pad and ballast).
+    pub fn sleeper_displacement_ratio(&self, frequency_hz: f64) -> Complex64 {
+        let (pad, below_pad) = self.foundation_layers(frequency_hz);
+        conjugate_if_negative(pad / (pad + below_pad), frequency_hz)
+    }
+
+    /// The complex pad stiffness k_p(1 + iη_p) and the stiffness below it, k_b(1 + iη_b) −
+    /// m_s ω², per unit length [N/m²], at |`frequency_hz`|.
+    fn foundation_layers(&self, frequency_hz: f64) -> (Complex64, Complex64) {
         let omega = 2.0 * PI * frequency_hz.abs();
         let pad = complex_stiffness(self.pad_stiffness, self.pad_loss_factor);
         let ballast = complex_stiffness(self.ballast_stiffness, self.ballast_loss_factor);
@@ -158,10 +176,7 @@ impl TrackParameters {
             Foundation::PadSleeperBallast => self.sleeper_mass * omega * omega,
             Foundation::Winkler => 0.0,
         };
-        // Pad in series with (ballast − sleeper inertia): the sleeper moves with the force
-        // that passes through the pad.
-        let below_pad = ballast - sleeper;
-        conjugate_if_negative(pad * below_pad / (pad + below_pad), frequency_hz)
+        (pad, ballast - sleeper)
     }
 
     /// The two waves excited by a point force at `frequency_hz` (both decaying away from the
@@ -228,11 +243,11 @@ impl TrackParameters {
 }
 
 /// s (1 + iη): a hysteretically damped stiffness at positive frequency.
-fn complex_stiffness(stiffness: f64, loss_factor: f64) -> Complex64 {
+pub(crate) fn complex_stiffness(stiffness: f64, loss_factor: f64) -> Complex64 {
     Complex64::new(stiffness, stiffness * loss_factor)
 }
 
-fn conjugate_if_negative(value: Complex64, frequency_hz: f64) -> Complex64 {
+pub(crate) fn conjugate_if_negative(value: Complex64, frequency_hz: f64) -> Complex64 {
     if frequency_hz < 0.0 {
         value.conj()
     } else {
@@ -309,6 +324,11 @@ impl RailWaves {
             .zip(&self.amplitudes)
             .map(|(k, a)| a * (Complex64::new(0.0, -1.0) * k * x).exp())
             .sum()
+    }
+
+    /// ∫_{−∞}^{∞} |α(x)|² dx [m³/N²] in closed form, see [`super::wave_sum_squared_integral`].
+    pub fn squared_integral(&self) -> f64 {
+        super::wave_sum_squared_integral(&self.wavenumbers, &self.amplitudes)
     }
 
     fn conjugate(self) -> RailWaves {

@@ -11,7 +11,7 @@ use num_complex::Complex64;
 use crate::track::TrackParameters;
 
 /// 20 lg(e): dB of amplitude per neper.
-const DB_PER_NEPER: f64 = 8.685_889_638_065_037;
+pub(crate) const DB_PER_NEPER: f64 = 8.685_889_638_065_037;
 
 /// Measurement positions of EN 15461 (and EN ISO 3095) along the rail, in multiples of the
 /// sleeper spacing from the excitation point: dense near the load, sparse far away, to 66 bays.
@@ -101,17 +101,11 @@ mod tests {
         );
     }
 
-    /// 10 lg(e) / ∫₀^∞ |α(x)/α(0)|² dx with the integral in closed form:
-    /// ∫₀^∞ e^{−i(kⱼ − conj kₗ)x} dx = 1/(i(kⱼ − conj kₗ)), valid as Im kⱼ + Im kₗ < 0.
+    /// 10 lg(e) / ∫₀^∞ |α(x)/α(0)|² dx with the integral in closed form (half of
+    /// [`crate::track::RailWaves::squared_integral`], which covers both sides).
     fn continuous_decay_rate(track: &TrackParameters, frequency_hz: f64) -> f64 {
         let waves = track.waves(frequency_hz);
-        let mut integral = Complex64::new(0.0, 0.0);
-        for (kj, aj) in waves.wavenumbers.iter().zip(&waves.amplitudes) {
-            for (kl, al) in waves.wavenumbers.iter().zip(&waves.amplitudes) {
-                integral += aj * al.conj() / (Complex64::new(0.0, 1.0) * (kj - kl.conj()));
-            }
-        }
-        10.0 * E.log10() * waves.receptance(0.0).norm_sqr() / integral.re
+        10.0 * E.log10() * waves.receptance(0.0).norm_sqr() / (waves.squared_integral() / 2.0)
     }
 
     #[test]

@@ -17,6 +17,7 @@ mod model;
 mod rational;
 mod state_space;
 mod vector_fitting;
+mod vibration;
 
 pub use accuracy::{mismatch, Mismatch};
 pub use continuous::{BeamTheory, Foundation, RailWaves, TrackParameters};
@@ -28,3 +29,6 @@ pub use modal_form::modal_state_space;
 pub use model::TrackReceptance;
 pub use rational::RationalReceptance;
 pub use state_space::TrackStateSpace;
+pub use vibration::{
+    single_wave_estimate, track_vibration, wave_sum_squared_integral, TrackVibration,
+};
