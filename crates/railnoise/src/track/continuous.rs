@@ -296,7 +296,7 @@ impl Dispersion {
 
 /// The square root of k² that decays towards +x (Im k < 0), or, for an undamped propagating
 /// wave (Im k = 0), the one travelling towards +x (Re k > 0): the radiation condition.
-fn decaying_root(k_squared: Complex64) -> Complex64 {
+pub(crate) fn decaying_root(k_squared: Complex64) -> Complex64 {
     let k = k_squared.sqrt();
     if k.im > 0.0 {
         -k

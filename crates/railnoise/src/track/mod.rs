@@ -11,6 +11,7 @@ mod accuracy;
 mod continuous;
 mod decay;
 mod fit;
+mod lateral;
 mod log_fit;
 mod modal_form;
 mod model;
@@ -24,6 +25,11 @@ pub use continuous::{BeamTheory, Foundation, RailWaves, TrackParameters};
 pub use decay::{decay_rate_from_responses, track_decay_rate, wave_decay_rate, EN_15461_POSITIONS};
 pub use fit::{
     fit_receptance, fit_track, FitBand, FitCriterion, FitOptions, FitReport, RationalFit,
+};
+pub use lateral::{
+    ContactPoint, CoupledTrack, LateralParameters, TorsionWave, UIC60_CENTROID_ABOVE_SHEAR_CENTRE,
+    UIC60_FOOT_WIDTH, UIC60_HEAD_ABOVE_SHEAR_CENTRE, UIC60_LATERAL_SECOND_MOMENT,
+    UIC60_LATERAL_SHEAR_COEFFICIENT, UIC60_POLAR_MOMENT, UIC60_TORSION_CONSTANT,
 };
 pub use modal_form::modal_state_space;
 pub use model::TrackReceptance;
