@@ -61,8 +61,9 @@ use crate::error::Result;
 use crate::units::{require_finite, require_non_negative, require_positive, Unit};
 
 /// UIC 60 second moment of area about the vertical axis (lateral bending) I_z [m⁴]:
-/// `/work/shared/data/uic60_rail_section_properties.csv` (source: rolland,
-/// `rolland/database/rail/db_rail.py`, instance UIC60); the shipped outline gives 511.96e-8.
+/// `crates/railnoise/data/uic60_rail_section_properties.csv` (source: the rolland rail
+/// database, `rolland/database/rail/db_rail.py`, instance UIC60); the shipped outline gives
+/// 511.96e-8.
 pub const UIC60_LATERAL_SECOND_MOMENT: f64 = 512.30e-8;
 
 /// UIC 60 Timoshenko shear coefficient for lateral bending κ_l [-]: the same CSV (second of
@@ -539,6 +540,33 @@ mod tests {
         let plus = track.torsion_wave(700.0).receptance(1.1);
         let minus = track.torsion_wave(-700.0).receptance(1.1);
         assert!((minus / plus.conj() - 1.0).norm() < 1e-14);
+    }
+
+    #[test]
+    fn section_constants_are_those_of_the_shipped_table() {
+        // The constants are copies of the shipped table; exact equality keeps them one fact.
+        let table = include_str!("../../data/uic60_rail_section_properties.csv");
+        // Rows are `quantity,symbol,value,unit`; the quantity may be quoted and hold commas.
+        let value = |symbol: &str| -> String {
+            let key = format!(",{symbol},");
+            let line = table
+                .lines()
+                .find(|l| l.contains(&key))
+                .unwrap_or_else(|| panic!("no {symbol} in the table"));
+            let after = line.split(&key).nth(1).unwrap();
+            after.split(',').next().unwrap().to_string()
+        };
+        let number = |symbol: &str| value(symbol).parse::<f64>().unwrap();
+        assert_eq!(number("I_z"), UIC60_LATERAL_SECOND_MOMENT);
+        assert_eq!(number("I_t"), UIC60_TORSION_CONSTANT);
+        assert_eq!(number("I_p"), UIC60_POLAR_MOMENT);
+        let lateral_kappa = value("kappa")
+            .split(';')
+            .nth(1)
+            .unwrap()
+            .trim()
+            .parse::<f64>();
+        assert_eq!(lateral_kappa.unwrap(), UIC60_LATERAL_SHEAR_COEFFICIENT);
     }
 
     #[test]
