@@ -5,7 +5,10 @@
 //! the rational function of eq. (7) ([`RationalReceptance`]), fitted to the exact receptance
 //! ([`fit_track`], [`fit_receptance`]) and realised as the state space of eq. (8b) ([`TrackStateSpace`]).
 //! [`decay`] gives the decay rates along the rail; [`TrackReceptance`] is any of these receptances in
-//! the frequency domain.
+//! the frequency domain. For the noise stage, [`track_vibration`] integrates the squared rail and
+//! sleeper response along the track in closed form, and [`CoupledTrack`] adds lateral bending and
+//! torsion of the rail, giving the 2 × 2 receptance at a contact point on the head
+//! (`docs/track-vibration.md`).
 
 mod accuracy;
 mod continuous;
