@@ -383,15 +383,8 @@ impl CoupledTrack {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::track::vibration::trapezoidal_squared_integral as trapezoidal;
     use crate::track::BeamTheory;
-
-    /// 2 ∫₀^L |Σ Aⱼ e^{−ikⱼx}|² dx by the trapezoidal rule with `steps` intervals.
-    fn trapezoidal(response: impl Fn(f64) -> Complex64, length: f64, steps: usize) -> f64 {
-        let h = length / steps as f64;
-        let value = |n: usize| response(n as f64 * h).norm_sqr();
-        let inner: f64 = (1..steps).map(value).sum();
-        2.0 * h * (inner + (value(0) + value(steps)) / 2.0)
-    }
 
     fn log_frequencies(low: f64, high: f64, count: usize) -> impl Iterator<Item = f64> {
         let ratio = (high / low).powf(1.0 / (count - 1) as f64);

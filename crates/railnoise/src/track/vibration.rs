@@ -98,18 +98,24 @@ pub fn single_wave_estimate(track: &TrackParameters, frequency_hz: f64) -> f64 {
         / wave_decay_rate(track, frequency_hz)
 }
 
+/// 2 ∫₀^L |r(x)|² dx by the trapezoidal rule with `steps` intervals: the quadrature the closed
+/// forms of this module and of `lateral` are tested against.
+#[cfg(test)]
+pub(crate) fn trapezoidal_squared_integral(
+    response: impl Fn(f64) -> Complex64,
+    length: f64,
+    steps: usize,
+) -> f64 {
+    let h = length / steps as f64;
+    let value = |n: usize| response(n as f64 * h).norm_sqr();
+    let inner: f64 = (1..steps).map(value).sum();
+    2.0 * h * (inner + (value(0) + value(steps)) / 2.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// 2 ∫₀^L |α(x)|² dx by the trapezoidal rule with `steps` intervals.
-    fn trapezoidal(track: &TrackParameters, frequency_hz: f64, length: f64, steps: usize) -> f64 {
-        let waves = track.waves(frequency_hz);
-        let h = length / steps as f64;
-        let value = |n: usize| waves.receptance(n as f64 * h).norm_sqr();
-        let inner: f64 = (1..steps).map(value).sum();
-        2.0 * h * (inner + (value(0) + value(steps)) / 2.0)
-    }
+    use crate::track::continuous::complex_stiffness;
 
     #[test]
     fn closed_form_equals_quadrature() {
@@ -124,7 +130,8 @@ mod tests {
                 .iter()
                 .map(|k| k.im.abs())
                 .fold(f64::INFINITY, f64::min);
-            let quadrature = trapezoidal(&track, f, 30.0 / slowest, 2_000_000);
+            let quadrature =
+                trapezoidal_squared_integral(|x| waves.receptance(x), 30.0 / slowest, 2_000_000);
             let exact = waves.squared_integral();
             let error = (exact / quadrature - 1.0).abs();
             assert!(error < 1e-6, "{f} Hz: relative error {error:e}");
@@ -157,10 +164,7 @@ mod tests {
         let track = TrackParameters::table_1();
         for f in [50.0, 250.0, 2000.0] {
             let ratio = track.sleeper_displacement_ratio(f);
-            let pad = Complex64::new(
-                track.pad_stiffness,
-                track.pad_stiffness * track.pad_loss_factor,
-            );
+            let pad = complex_stiffness(track.pad_stiffness, track.pad_loss_factor);
             let through_pad = pad * (1.0 - ratio);
             let k = track.foundation_stiffness(f);
             assert!((through_pad / k - 1.0).norm() < 1e-12, "{f} Hz");
