@@ -53,6 +53,7 @@ mod error;
 pub mod geometry;
 pub mod hybrid;
 pub mod interaction;
+pub mod noise;
 pub mod paper;
 pub mod radiation;
 pub mod roughness;

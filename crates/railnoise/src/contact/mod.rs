@@ -1,11 +1,13 @@
 //! The wheel/rail contact (section 3.1, eq. 8c): the Hertz law, its constant and contact
 //! ellipse from the contact geometry, its linearisation for eq. (9), the choice of force law in
-//! the time domain, and the contact filter of rolling noise ([`ContactFilter`]).
+//! the time domain, the contact filter of rolling noise ([`ContactFilter`]) and the lateral
+//! contact stiffness ([`lateral_contact_stiffness`]).
 
 mod elliptic;
 mod filter;
 mod hertz;
 mod law;
+mod tangential;
 
 pub use elliptic::complete_integrals;
 pub use filter::{
@@ -14,3 +16,4 @@ pub use filter::{
 };
 pub use hertz::{contact_half_length, ContactGeometry, HertzContact, HertzMethod};
 pub use law::ContactLaw;
+pub use tangential::lateral_contact_stiffness;

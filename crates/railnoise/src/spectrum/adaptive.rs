@@ -63,21 +63,38 @@ pub fn band_mean(
     tolerance: f64,
     f: &dyn Fn(f64) -> f64,
 ) -> f64 {
+    band_means(lower, upper, peaks, tolerance, &|x| [f(x)])[0]
+}
+
+/// The means of the `N` components of `f` over the band, sharing the points: a piece is
+/// bisected while any component's two estimates differ by more than its share of the
+/// tolerance of that component's integral (so that small components converge as well as
+/// large ones).
+pub fn band_means<const N: usize>(
+    lower: f64,
+    upper: f64,
+    peaks: &[Peak],
+    tolerance: f64,
+    f: &dyn Fn(f64) -> [f64; N],
+) -> [f64; N] {
     let cuts = cuts(lower, upper, peaks);
-    let pieces: Vec<(f64, f64, f64)> = cuts
-        .windows(2)
-        .map(|w| {
-            let (estimate, _) = kronrod(w[0], w[1], f);
-            (w[0], w[1], estimate)
-        })
-        .collect();
-    let total: f64 = pieces.iter().map(|p| p.2.abs()).sum();
+    let mut scale = [0.0; N];
+    for w in cuts.windows(2) {
+        let (estimate, _) = kronrod(w[0], w[1], f);
+        for (s, e) in scale.iter_mut().zip(estimate) {
+            *s += e.abs();
+        }
+    }
     let width = upper - lower;
-    let integral: f64 = pieces
-        .iter()
-        .map(|&(a, b, _)| refine(a, b, tolerance * total * (b - a) / width, f, 0))
-        .sum();
-    integral / width
+    let mut integral = [0.0; N];
+    for w in cuts.windows(2) {
+        let share = scale.map(|s| tolerance * s * (w[1] - w[0]) / width);
+        let piece = refine(w[0], w[1], &share, f, 0);
+        for (i, p) in integral.iter_mut().zip(piece) {
+            *i += p;
+        }
+    }
+    integral.map(|i| i / width)
 }
 
 /// The band's edges and the cuts of every peak's neighbourhood inside it, ascending.
@@ -96,31 +113,47 @@ fn cuts(lower: f64, upper: f64, peaks: &[Peak]) -> Vec<f64> {
     cuts
 }
 
-/// ∫ₐᵇ f by Kronrod's 15 points, bisected while it differs from Gauss's 7 by more than
-/// `tolerance` (an absolute tolerance for the piece).
-fn refine(a: f64, b: f64, tolerance: f64, f: &dyn Fn(f64) -> f64, depth: u32) -> f64 {
+/// ∫ₐᵇ f by Kronrod's 15 points, bisected while a component differs from Gauss's 7 by more
+/// than its `tolerance` (absolute tolerances for the piece).
+fn refine<const N: usize>(
+    a: f64,
+    b: f64,
+    tolerance: &[f64; N],
+    f: &dyn Fn(f64) -> [f64; N],
+    depth: u32,
+) -> [f64; N] {
     let (kronrod, gauss) = kronrod(a, b, f);
-    if (kronrod - gauss).abs() <= tolerance || depth >= MAX_DEPTH {
+    let converged = (0..N).all(|i| (kronrod[i] - gauss[i]).abs() <= tolerance[i]);
+    if converged || depth >= MAX_DEPTH {
         return kronrod;
     }
     let m = 0.5 * (a + b);
-    refine(a, m, 0.5 * tolerance, f, depth + 1) + refine(m, b, 0.5 * tolerance, f, depth + 1)
+    let half = tolerance.map(|t| 0.5 * t);
+    let (left, right) = (
+        refine(a, m, &half, f, depth + 1),
+        refine(m, b, &half, f, depth + 1),
+    );
+    std::array::from_fn(|i| left[i] + right[i])
 }
 
-/// The Kronrod 15-point and Gauss 7-point estimates of ∫ₐᵇ f.
-fn kronrod(a: f64, b: f64, f: &dyn Fn(f64) -> f64) -> (f64, f64) {
+/// The Kronrod 15-point and Gauss 7-point estimates of ∫ₐᵇ f, per component.
+fn kronrod<const N: usize>(a: f64, b: f64, f: &dyn Fn(f64) -> [f64; N]) -> ([f64; N], [f64; N]) {
     let (centre, half) = (0.5 * (a + b), 0.5 * (b - a));
     let middle = f(centre);
-    let (mut k, mut g) = (KRONROD_WEIGHTS[7] * middle, GAUSS_WEIGHTS[3] * middle);
+    let mut k = middle.map(|v| KRONROD_WEIGHTS[7] * v);
+    let mut g = middle.map(|v| GAUSS_WEIGHTS[3] * v);
     for i in 0..7 {
         let x = half * KRONROD_NODES[i];
-        let pair = f(centre - x) + f(centre + x);
-        k += KRONROD_WEIGHTS[i] * pair;
-        if i % 2 == 1 {
-            g += GAUSS_WEIGHTS[i / 2] * pair;
+        let (left, right) = (f(centre - x), f(centre + x));
+        for c in 0..N {
+            let pair = left[c] + right[c];
+            k[c] += KRONROD_WEIGHTS[i] * pair;
+            if i % 2 == 1 {
+                g[c] += GAUSS_WEIGHTS[i / 2] * pair;
+            }
         }
     }
-    (k * half, g * half)
+    (k.map(|v| v * half), g.map(|v| v * half))
 }
 
 #[cfg(test)]
@@ -136,8 +169,8 @@ mod tests {
     fn the_rules_integrate_polynomials_of_their_degree_exactly() {
         // Kronrod 15 is exact to degree 22, Gauss 7 to degree 13.
         for degree in [0, 5, 13] {
-            let f = move |x: f64| x.powi(degree);
-            let (k, g) = kronrod(0.0, 2.0, &f);
+            let f = move |x: f64| [x.powi(degree)];
+            let ([k], [g]) = kronrod(0.0, 2.0, &f);
             let exact = 2f64.powi(degree + 1) / f64::from(degree + 1);
             assert!((k / exact - 1.0).abs() < 1e-14, "degree {degree}: {k}");
             assert!((g / exact - 1.0).abs() < 1e-14, "degree {degree}: {g}");
@@ -168,7 +201,7 @@ mod tests {
         );
         // Without being told of the peak, a fixed 15-point rule over the band misses it (it
         // finds 3.6 % of it).
-        let (blind, _) = kronrod(band.lower, band.upper, &f);
+        let ([blind], _) = kronrod(band.lower, band.upper, &|x| [f(x)]);
         assert!(blind < 0.1 * integral, "{blind} vs {integral}");
     }
 

@@ -41,7 +41,7 @@ mod levels;
 mod table;
 mod weighting;
 
-pub use adaptive::{band_mean, Peak};
+pub use adaptive::{band_mean, band_means, Peak};
 pub use axis::log_spaced;
 pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
 pub use fourier::LineSpectrum;

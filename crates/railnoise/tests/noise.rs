@@ -1,0 +1,136 @@
+//! The sound power of one wheel and its track: invariants of the noise model on the preset
+//! finite-element wheel (a few of its modes, three bands, to keep the radiation cheap), the
+//! Table 1 track and the UIC 60.
+
+use railnoise::contact::{lateral_contact_stiffness, ContactGeometry};
+use railnoise::noise::{BandPower, NoiseModel};
+use railnoise::radiation::{uic60_outline, Section};
+use railnoise::scenario::{ModalWheelSpec, RadiationSpec};
+use railnoise::spectrum::{bands_between, Band};
+use railnoise::study::{rail_radiation, sleeper_radiation, wheel_radiation, WheelRadiationTable};
+use railnoise::track::{ContactPoint, CoupledTrack};
+use railnoise::vibration::WheelRadiator;
+use railnoise::wheel::{ModalWheel, ModeFamily};
+
+struct Setup {
+    wheel: ModalWheel,
+    radiator: WheelRadiator,
+    track: CoupledTrack,
+    rail: Vec<railnoise::study::RailRadiationRow>,
+    sleeper: Vec<railnoise::study::SleeperRadiationRow>,
+    perimeter: f64,
+    bands: Vec<Band>,
+    stiffness: [f64; 2],
+}
+
+/// The preset wheel's n = 2, 3 axial and n = 0 radial modes at the 250 Hz, 1 kHz and 2 kHz
+/// bands, under 100 kN.
+fn setup(keep_axial_shapes: bool) -> Setup {
+    let mut wheel = ModalWheelSpec::default()
+        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
+        .unwrap();
+    wheel.modes.retain(|m| {
+        (m.family == ModeFamily::Axial && m.nodal_circles == 0 && [2, 3].contains(&m.order))
+            || (m.family == ModeFamily::Radial && m.order == 0)
+    });
+    if !keep_axial_shapes {
+        for m in &mut wheel.modes {
+            m.contact_shape.axial = 0.0;
+        }
+    }
+    let bands: Vec<Band> = bands_between(250.0, 2000.0)
+        .into_iter()
+        .filter(|b| [250.0, 1000.0, 2000.0].contains(&b.nominal))
+        .collect();
+    let settings = RadiationSpec::default().settings().unwrap();
+    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
+    let radiator = WheelRadiator::new(&WheelRadiationTable::new(&wheel, &settings, rows)).unwrap();
+    let geometry = ContactGeometry::wu_thompson_2002();
+    let vertical = geometry
+        .hertz_contact()
+        .unwrap()
+        .linearised_stiffness(100e3)
+        .unwrap();
+    Setup {
+        radiator,
+        track: CoupledTrack::table_1(),
+        rail: rail_radiation(&uic60_outline(), &settings, &bands).unwrap(),
+        sleeper: sleeper_radiation(&settings, &bands),
+        perimeter: Section::new(&uic60_outline()).unwrap().perimeter(),
+        stiffness: [
+            vertical,
+            lateral_contact_stiffness(&geometry, 100e3).unwrap(),
+        ],
+        wheel,
+        bands,
+    }
+}
+
+fn model<'a>(s: &'a Setup, contact_point: ContactPoint) -> NoiseModel<'a> {
+    NoiseModel {
+        wheel: &s.wheel,
+        wheel_radiation: &s.radiator,
+        track: &s.track,
+        contact_point,
+        contact_stiffness: s.stiffness,
+        rail_radiation: &s.rail,
+        rail_perimeter: s.perimeter,
+        sleeper_radiation: &s.sleeper,
+        // Half a 2.5 m × 0.25 m sleeper every 0.6 m.
+        sleeper_area_per_length: 0.5 * 2.5 * 0.25 / 0.6,
+        medium: RadiationSpec::default().settings().unwrap().medium,
+    }
+}
+
+fn offset(lateral_offset: f64) -> ContactPoint {
+    ContactPoint {
+        lateral_offset,
+        ..ContactPoint::uic60_crown()
+    }
+}
+
+#[test]
+fn six_decibels_more_roughness_is_six_decibels_more_power_in_every_band_and_component() {
+    let s = setup(true);
+    let m = model(&s, offset(0.01));
+    let one = m.band_powers(&s.bands, &[1e-12; 3]).unwrap();
+    let four = m.band_powers(&s.bands, &[4e-12; 3]).unwrap();
+    for (a, b) in one.iter().zip(&four) {
+        for (x, y) in a.components().iter().zip(b.components()) {
+            assert!(*x > 0.0 && x.is_finite(), "{a:?}");
+            // The quadrature is the same; only the scale differs: round-off.
+            assert!((y / x - 4.0).abs() < 1e-12, "{a:?} / {b:?}");
+        }
+    }
+}
+
+#[test]
+fn without_lateral_coupling_nothing_moves_laterally() {
+    // No axial contact shape in any mode and the contact on the crown (e = 0): the 2 × 2
+    // solve has no cross terms, so the lateral force, hence the rail's lateral power, is 0.
+    let s = setup(false);
+    let powers = model(&s, offset(0.0))
+        .band_powers(&s.bands, &[1e-12; 3])
+        .unwrap();
+    for p in &powers {
+        assert_eq!(p.rail_lateral, 0.0, "{p:?}");
+        assert!(p.rail_vertical > 0.0 && p.wheel > 0.0);
+    }
+}
+
+#[test]
+fn doubling_the_accuracy_of_the_band_means_changes_no_band_by_0_1_db() {
+    let s = setup(true);
+    let m = model(&s, offset(0.01));
+    let coarse = m.band_powers(&s.bands, &[1e-12; 3]).unwrap();
+    let fine = m.band_powers_to(&s.bands, &[1e-12; 3], 1e-7).unwrap();
+    for (a, b) in coarse.iter().zip(&fine) {
+        for (x, y) in a.components().iter().zip(b.components()) {
+            let change = 10.0 * (y / x).log10();
+            println!("{} Hz: {change:+.5} dB", a.band_hz);
+            assert!(change.abs() < 0.1, "{a:?} vs {b:?}");
+        }
+    }
+    let total: Vec<f64> = coarse.iter().map(BandPower::total).collect();
+    println!("total power at 1e-12 m² of roughness per band: {total:?} W");
+}
