@@ -134,3 +134,87 @@ fn doubling_the_accuracy_of_the_band_means_changes_no_band_by_0_1_db() {
     let total: Vec<f64> = coarse.iter().map(BandPower::total).collect();
     println!("total power at 1e-12 m² of roughness per band: {total:?} W");
 }
+
+/// A CNOSSOS-EU transfer-function column, per nominal band [dB].
+fn cnossos_column(file: &str, column: &str) -> Vec<(f64, f64)> {
+    let path = format!(
+        "{}/../../../shared/data/cnossos/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = header.iter().position(|h| *h == column).unwrap();
+    lines
+        .map(|l| {
+            let cells: Vec<&str> = l.split(',').collect();
+            (cells[0].parse().unwrap(), cells[at].parse().unwrap())
+        })
+        .collect()
+}
+
+/// Plausibility against CNOSSOS-EU (an independent method, not an oracle): for 0 dB re 1 µm of
+/// roughness in every band, one axle (two wheels, two rails: +3 dB on one wheel and its rail)
+/// of the preset wheel on the Table 1 track against L_H,TR (monoblock sleepers, medium pad)
+/// and L_H,VEH (920 mm wheel). What holds is asserted, within ±5 dB:
+/// * the track from 630 Hz to 5 kHz (worst +4.7 dB at 2 kHz); from 315 to 500 Hz it is 4–8
+///   dB below, the Table 1 track decaying at 11–19 dB/m there (a stiff, well-damped support:
+///   the rail radiates over a shorter length than on a medium-pad track);
+/// * the wheel from 1 to 5 kHz (worst −3.4 dB); below 1 kHz it is 6–17 dB below: the modes are
+///   those of a wheel with its bore held, and the wheelset's rigid-body motion, in the
+///   receptance, does not radiate here;
+/// * the rail dominates from 630 Hz to 2 kHz and the wheel from 2.5 kHz to 5 kHz.
+#[test]
+fn one_axle_is_within_5_db_of_cnossos_where_the_models_share_their_physics() {
+    let wheel = ModalWheelSpec::default()
+        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
+        .unwrap();
+    let bands = railnoise::study::radiation_bands();
+    let settings = RadiationSpec::default().settings().unwrap();
+    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
+    let radiator = WheelRadiator::new(&WheelRadiationTable::new(&wheel, &settings, rows)).unwrap();
+    let mut s = setup(true);
+    s.rail = rail_radiation(&uic60_outline(), &settings, &bands).unwrap();
+    s.sleeper = sleeper_radiation(&settings, &bands);
+    s.wheel = wheel;
+    s.radiator = radiator;
+    s.bands = bands;
+    let powers = model(&s, offset(0.01))
+        .band_powers(&s.bands, &vec![1e-12; s.bands.len()])
+        .unwrap();
+    let axle_db = |w: f64| 10.0 * (2.0 * w / 1e-12).log10();
+    let track = cnossos_column(
+        "cnossos_track_transfer_LH_TR.csv",
+        "LH_TR_monoblock_medium_pad_dB",
+    );
+    let vehicle = cnossos_column(
+        "cnossos_vehicle_transfer_LH_VEH.csv",
+        "LH_VEH_wheel_D920mm_dB",
+    );
+    for ((p, t), v) in powers.iter().zip(&track).zip(&vehicle) {
+        assert_eq!(p.band_hz, t.0);
+        let ours_track = axle_db(p.rail_vertical + p.rail_lateral + p.sleeper);
+        let ours_wheel = axle_db(p.wheel);
+        let (dt, dv) = (ours_track - t.1, ours_wheel - v.1);
+        println!(
+            "{:>6} Hz: track {ours_track:6.1} dB ({dt:+5.1}), wheel {ours_wheel:6.1} dB ({dv:+5.1})",
+            p.band_hz
+        );
+        let f = p.band_hz;
+        if (630.0..=5000.0).contains(&f) {
+            assert!(dt.abs() <= 5.0, "track at {f} Hz: {dt:+.1} dB");
+        }
+        if (315.0..=500.0).contains(&f) {
+            assert!((-9.0..-3.0).contains(&dt), "track at {f} Hz: {dt:+.1} dB");
+        }
+        if (1000.0..=5000.0).contains(&f) {
+            assert!(dv.abs() <= 5.0, "wheel at {f} Hz: {dv:+.1} dB");
+        }
+        if (630.0..=2000.0).contains(&f) {
+            assert!(ours_track > ours_wheel, "{f} Hz");
+        }
+        if (2500.0..=5000.0).contains(&f) {
+            assert!(ours_wheel > ours_track, "{f} Hz");
+        }
+    }
+}
