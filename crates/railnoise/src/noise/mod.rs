@@ -25,11 +25,10 @@
 
 use crate::error::{Error, Result};
 use crate::interaction::ContactReceptances;
-use crate::radiation::Medium;
+use crate::radiation::{Medium, RailRadiationRow, SleeperRadiationRow};
 use std::cell::Cell;
 
 use crate::spectrum::{band_means, Band, Peak};
-use crate::study::{RailRadiationRow, SleeperRadiationRow};
 use crate::track::{ContactPoint, CoupledTrack};
 use crate::vibration::{modal_velocities, wheel_receptance, WheelRadiator};
 use crate::wheel::ModalWheel;

@@ -37,6 +37,7 @@ mod plane;
 mod quadrature;
 mod ring_kernel;
 mod section;
+mod settings;
 mod special;
 mod uic60;
 
@@ -51,4 +52,5 @@ pub use plane::{
 };
 pub(crate) use quadrature::GaussRule;
 pub use section::Section;
+pub use settings::{RadiationSettings, RailRadiationRow, SleeperRadiationRow};
 pub use uic60::{outline_from_csv, uic60_outline, UIC60_OUTLINE_CSV};

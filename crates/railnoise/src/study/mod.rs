@@ -46,21 +46,18 @@ mod summary;
 mod sweep;
 mod wheel_radiation;
 
+pub use crate::radiation::{RadiationSettings, RailRadiationRow, SleeperRadiationRow};
+pub use crate::vibration::{ModeKey, WheelRadiationRow, WheelRadiationTable};
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 pub use outcome::{
     largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
     OVERALL_BAND_RANGE_HZ,
 };
-pub use radiation::{
-    radiation_bands, rail_radiation, sleeper_radiation, RadiationSettings, RailRadiationRow,
-    SleeperRadiationRow,
-};
+pub use radiation::{radiation_bands, rail_radiation, sleeper_radiation};
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
 pub use sweep::{sweep, SweepPoint};
-pub use wheel_radiation::{
-    wheel_meridian, wheel_radiation, ModeKey, WheelRadiationRow, WheelRadiationTable,
-};
+pub use wheel_radiation::{wheel_meridian, wheel_radiation};
 
 /// `f` over `items`, in order: in parallel with the `parallel` feature, else one by one.
 fn map_in_order<T: Sync, R: Send>(

@@ -1,51 +1,12 @@
 //! Radiation efficiencies of the track's radiators per one-third-octave band: the rail's
 //! rigid-body motions (free field and above the ground) and the sleeper (issue 10's tables).
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::Result;
 use crate::radiation::{
-    rectangular_piston_efficiency, Medium, PlaneOptions, PlaneRadiator, Section,
+    rectangular_piston_efficiency, PlaneOptions, PlaneRadiator, RadiationSettings,
+    RailRadiationRow, Section, SleeperRadiationRow,
 };
 use crate::spectrum::{bands_between, Band};
-
-/// How the radiation of the track is computed: the scenario's `[radiation]` in SI.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RadiationSettings {
-    /// The air.
-    pub medium: Medium,
-    /// Boundary elements per acoustic wavelength (at least).
-    pub elements_per_wavelength: f64,
-    /// Gap from the rail foot down to a rigid ground plane [m] (the `_ground` columns).
-    pub ground_distance: f64,
-    /// Sleeper length and width [m], radiating as one baffled rigid piston.
-    pub sleeper: [f64; 2],
-}
-
-/// One band of `rail_radiation.csv`: σ of the rail's rigid-body motions, referred to the
-/// perimeter and the rigid-body mean-square velocity (`docs/radiation.md`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct RailRadiationRow {
-    /// Nominal band frequency [Hz]; σ is computed at its exact centre.
-    pub band_hz: f64,
-    /// Vertical motion, free field.
-    pub vertical_free_field: f64,
-    /// Lateral motion, free field.
-    pub lateral_free_field: f64,
-    /// Vertical motion above the rigid ground.
-    pub vertical_ground: f64,
-    /// Lateral motion above the rigid ground.
-    pub lateral_ground: f64,
-}
-
-/// One band of `sleeper_radiation.csv`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct SleeperRadiationRow {
-    /// Nominal band frequency [Hz].
-    pub band_hz: f64,
-    /// σ of the sleeper as a baffled rigid piston, referred to its area (one face).
-    pub sigma: f64,
-}
 
 /// The bands of the radiation tables: 50 Hz to 10 kHz, the range of section 6.
 pub fn radiation_bands() -> Vec<Band> {

@@ -14,7 +14,7 @@
 //!
 //! # From modal velocities to sound power
 //! The radiation table holds, per mode and band, the power P_m,b at unit modal velocity
-//! ([`crate::study::WheelRadiationRow`]): the power of mode m is |q̇_m|² P_m,b, at every
+//! ([`super::WheelRadiationRow`]): the power of mode m is |q̇_m|² P_m,b, at every
 //! frequency of band b (the table's value at the band's centre). Modes radiate incoherently:
 //! their interference, which matters only where two modes of one order respond alike in one
 //! band, is left out. The axial and radial parts use the table's powers of the axial and of the
@@ -22,9 +22,9 @@
 
 use num_complex::Complex64;
 
+use super::WheelRadiationTable;
 use crate::error::{Error, Result};
 use crate::interaction::Receptance2;
-use crate::study::WheelRadiationTable;
 use crate::wheel::{ContactDirection, ModalWheel};
 
 /// The wheel's receptance matrix at the contact in (vertical, lateral) order [m/N] at angular
@@ -146,7 +146,7 @@ impl WheelRadiator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::{ModeKey, WheelRadiationRow};
+    use crate::vibration::{ModeKey, WheelRadiationRow};
     use crate::wheel::{ContactShape, ModeFamily, WheelMode};
 
     fn wheel() -> ModalWheel {
