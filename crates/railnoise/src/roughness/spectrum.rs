@@ -69,10 +69,7 @@ impl RoughnessSpectrum {
             line,
             message,
         };
-        let mut reader = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .trim(csv::Trim::All)
-            .from_reader(text.as_bytes());
+        let mut reader = crate::spectrum::commented_csv(text);
         let headers = reader
             .headers()
             .map_err(|e| fail(1, e.to_string()))?

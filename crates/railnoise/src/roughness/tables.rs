@@ -102,9 +102,7 @@ fn directive_bands(text: &str, column: &str) -> RoughnessSpectrum {
 /// A row of the 2015 catalogue table (one table a row, one column a nominal wavelength [mm]
 /// after `table,id,description`).
 fn catalogue_row(table: &str, id: &str) -> RoughnessSpectrum {
-    let mut reader = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .from_reader(CNOSSOS_2015_WAVELENGTH_TABLES_CSV.as_bytes());
+    let mut reader = crate::spectrum::commented_csv(CNOSSOS_2015_WAVELENGTH_TABLES_CSV);
     let headers = reader
         .headers()
         .expect("the compiled-in table has a header")

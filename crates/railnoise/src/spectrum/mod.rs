@@ -46,5 +46,5 @@ pub use axis::log_spaced;
 pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
 pub use fourier::LineSpectrum;
 pub use levels::{level_db, Reference};
-pub(crate) use table::compiled_column;
+pub(crate) use table::{commented_csv, compiled_column};
 pub use weighting::a_weighting_db;
