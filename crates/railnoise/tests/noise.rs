@@ -135,13 +135,9 @@ fn doubling_the_accuracy_of_the_band_means_changes_no_band_by_0_1_db() {
     println!("total power at 1e-12 m² of roughness per band: {total:?} W");
 }
 
-/// A CNOSSOS-EU transfer-function column, per nominal band [dB].
-fn cnossos_column(file: &str, column: &str) -> Vec<(f64, f64)> {
-    let path = format!(
-        "{}/../../../shared/data/cnossos/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+/// A CNOSSOS-EU transfer-function column of `text` (a table shipped in `data/`), per nominal
+/// band [dB].
+fn cnossos_column(text: &str, column: &str) -> Vec<(f64, f64)> {
     let mut lines = text.lines().filter(|l| !l.starts_with('#'));
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let at = header.iter().position(|h| *h == column).unwrap();
@@ -184,11 +180,11 @@ fn one_axle_is_within_5_db_of_cnossos_where_the_models_share_their_physics() {
         .unwrap();
     let axle_db = |w: f64| 10.0 * (2.0 * w / 1e-12).log10();
     let track = cnossos_column(
-        "cnossos_track_transfer_LH_TR.csv",
+        include_str!("../data/cnossos_track_transfer_LH_TR.csv"),
         "LH_TR_monoblock_medium_pad_dB",
     );
     let vehicle = cnossos_column(
-        "cnossos_vehicle_transfer_LH_VEH.csv",
+        include_str!("../data/cnossos_vehicle_transfer_LH_VEH.csv"),
         "LH_VEH_wheel_D920mm_dB",
     );
     for ((p, t), v) in powers.iter().zip(&track).zip(&vehicle) {
