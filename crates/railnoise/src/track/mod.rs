@@ -39,5 +39,6 @@ pub use model::TrackReceptance;
 pub use rational::RationalReceptance;
 pub use state_space::TrackStateSpace;
 pub use vibration::{
-    single_wave_estimate, track_vibration, wave_sum_squared_integral, TrackVibration,
+    propagating_wave_estimate, single_wave_estimate, track_vibration, wave_sum_squared_integral,
+    TrackVibration,
 };

@@ -98,6 +98,16 @@ pub fn single_wave_estimate(track: &TrackParameters, frequency_hz: f64) -> f64 {
         / wave_decay_rate(track, frequency_hz)
 }
 
+/// The single-wave estimate with the propagating wave's own amplitude at the load instead of
+/// the point receptance: 20 lg(e) |A_p|²/Δ, A_p the amplitude of the less attenuated wave.
+/// Where the near-field wave is still large at the load (Table 1: 1–3 kHz) this leaves it out
+/// of |w₀|², as it is nearly out of the integral.
+pub fn propagating_wave_estimate(track: &TrackParameters, frequency_hz: f64) -> f64 {
+    let waves = track.waves(frequency_hz);
+    let slowest = usize::from(waves.wavenumbers[1].im.abs() < waves.wavenumbers[0].im.abs());
+    DB_PER_NEPER * waves.amplitudes[slowest].norm_sqr() / wave_decay_rate(track, frequency_hz)
+}
+
 /// 2 ∫₀^L |r(x)|² dx by the trapezoidal rule with `steps` intervals: the quadrature the closed
 /// forms of this module and of `lateral` are tested against.
 #[cfg(test)]
@@ -154,6 +164,25 @@ mod tests {
         }
         for (f, above_db) in [(1000.0, 0.5), (6300.0, 2.0)] {
             assert!(error_db(f) > above_db, "{f} Hz: {:.3} dB", error_db(f));
+        }
+    }
+
+    #[test]
+    fn the_propagating_wave_alone_gives_the_integral_from_1_6_to_5_khz() {
+        // With the propagating wave's own amplitude the near field is out of the estimate as it
+        // is out of the integral: within 0.1 dB over the bands 1.6–5 kHz of the Table 1 track,
+        // where the point-receptance estimate is up to 1 dB high.
+        let track = TrackParameters::table_1();
+        for band in crate::spectrum::bands_between(1600.0, 5000.0) {
+            let f = band.centre;
+            let error_db = 10.0
+                * (propagating_wave_estimate(&track, f) / track.waves(f).squared_integral())
+                    .log10();
+            assert!(
+                error_db.abs() < 0.1,
+                "{} Hz: {error_db:.3} dB",
+                band.nominal
+            );
         }
     }
 
