@@ -156,9 +156,9 @@ fn cnossos_column(text: &str, column: &str) -> Vec<(f64, f64)> {
 /// * the track from 630 Hz to 5 kHz (worst +4.7 dB at 2 kHz); from 315 to 500 Hz it is 4–8
 ///   dB below, the Table 1 track decaying at 11–19 dB/m there (a stiff, well-damped support:
 ///   the rail radiates over a shorter length than on a medium-pad track);
-/// * the wheel from 1 to 5 kHz (worst −3.4 dB); below 1 kHz it is 6–17 dB below: the modes are
-///   those of a wheel with its bore held, and the wheelset's rigid-body motion, in the
-///   receptance, does not radiate here;
+/// * the wheel from 1 to 5 kHz (worst −3.4 dB); below 1 kHz it is 6–17 dB below, not yet
+///   explained (docs/noise.md: not the wheelset's rigid body; likely the low contact force
+///   where the Table 1 track's receptance peaks);
 /// * the rail dominates from 630 Hz to 2 kHz and the wheel from 2.5 kHz to 5 kHz.
 #[test]
 fn one_axle_is_within_5_db_of_cnossos_where_the_models_share_their_physics() {
