@@ -12,7 +12,7 @@ use super::boundary::{
     arc_lengths, check_edges, element_size, interior_points, interpolate, mesh, twice_signed_area,
     Element,
 };
-use super::collocation::Collocation;
+use super::collocation::{weighted_power, weighted_square, Collocation};
 use super::quadrature::GaussRule;
 use super::ring_kernel::RingKernel;
 use super::special::bessel_j;
@@ -395,30 +395,23 @@ impl RingField<'_> {
     /// The radiated power from the surface, W = ½ Re ∫ p v_n* dS, with ∫cos² nθ dθ over
     /// the circumference [W].
     pub fn power(&self) -> f64 {
-        let radiator = self.radiator;
-        let sum: f64 = radiator
+        let sum = weighted_power(&self.pressure, &self.normal_velocity, self.meridian_areas());
+        0.5 * self.radiator.circumference_factor() * sum
+    }
+
+    /// r × length of each element: its area per radian of circumference [m²].
+    fn meridian_areas(&self) -> impl Iterator<Item = f64> + '_ {
+        self.radiator
             .elements
             .iter()
-            .enumerate()
-            .map(|(j, e)| {
-                (self.pressure[j] * self.normal_velocity[j].conj()).re
-                    * e.midpoint()[0]
-                    * e.length()
-            })
-            .sum();
-        0.5 * radiator.circumference_factor() * sum
+            .map(|e| e.midpoint()[0] * e.length())
     }
 
     /// σ referred to the whole surface and the mean-square normal velocity:
     /// W / (ρ₀c₀ ½ ∫|v_n|² dS). Zero for a motion without normal velocity.
     pub fn efficiency(&self) -> f64 {
         let radiator = self.radiator;
-        let sum: f64 = radiator
-            .elements
-            .iter()
-            .enumerate()
-            .map(|(j, e)| self.normal_velocity[j].norm_sqr() * e.midpoint()[0] * e.length())
-            .sum();
+        let sum = weighted_square(&self.normal_velocity, self.meridian_areas());
         let mean_square = 0.5 * radiator.circumference_factor() * sum;
         if mean_square == 0.0 {
             0.0

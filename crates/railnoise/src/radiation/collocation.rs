@@ -80,3 +80,31 @@ impl Collocation {
 fn clear_simd_upper_state() {
     std::hint::black_box(Col::<f64>::from_fn(64, |i| i as f64).norm_l2());
 }
+
+/// Σ Re(p_j v_j*) w_j over the elements, w_j each element's share of the surface (its length,
+/// or its area on a body of revolution): twice the radiated power.
+pub(crate) fn weighted_power(
+    pressure: &[Complex64],
+    normal_velocity: &[Complex64],
+    weights: impl Iterator<Item = f64>,
+) -> f64 {
+    pressure
+        .iter()
+        .zip(normal_velocity)
+        .zip(weights)
+        .map(|((p, v), w)| (p * v.conj()).re * w)
+        .sum()
+}
+
+/// Σ |v_j|² w_j over the elements: twice the surface integral of the mean-square normal
+/// velocity.
+pub(crate) fn weighted_square(
+    normal_velocity: &[Complex64],
+    weights: impl Iterator<Item = f64>,
+) -> f64 {
+    normal_velocity
+        .iter()
+        .zip(weights)
+        .map(|(v, w)| v.norm_sqr() * w)
+        .sum()
+}

@@ -10,7 +10,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use super::boundary::{element_size, interior_points, mesh, Element};
-use super::collocation::Collocation;
+use super::collocation::{weighted_power, weighted_square, Collocation};
 use super::quadrature::{ElementRules, GaussRule};
 use super::special::{hankel2_0, hankel2_1};
 use super::{Medium, Section};
@@ -230,20 +230,18 @@ impl PlaneRadiator {
 impl PlaneField<'_> {
     /// The radiated power per unit length from the surface, W′ = ½ Re ∫ p v_n* ds [W/m].
     pub fn power(&self) -> f64 {
-        let elements = &self.radiator.elements;
-        0.5 * (0..elements.len())
-            .map(|j| (self.pressure[j] * self.normal_velocity[j].conj()).re * elements[j].length())
-            .sum::<f64>()
+        0.5 * weighted_power(&self.pressure, &self.normal_velocity, self.lengths())
+    }
+
+    /// The elements' lengths, their share of the perimeter [m].
+    fn lengths(&self) -> impl Iterator<Item = f64> + '_ {
+        self.radiator.elements.iter().map(Element::length)
     }
 
     /// σ referred to the mesh's perimeter and the mean-square normal velocity:
     /// W′ / (ρ₀c₀ ½ ∫|v_n|² ds).
     pub fn efficiency(&self) -> f64 {
-        let elements = &self.radiator.elements;
-        let mean_square: f64 = 0.5
-            * (0..elements.len())
-                .map(|j| self.normal_velocity[j].norm_sqr() * elements[j].length())
-                .sum::<f64>();
+        let mean_square = 0.5 * weighted_square(&self.normal_velocity, self.lengths());
         self.power() / (self.radiator.medium.impedance() * mean_square)
     }
 
