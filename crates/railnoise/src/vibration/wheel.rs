@@ -146,7 +146,7 @@ impl WheelRadiator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vibration::{ModeKey, WheelRadiationRow};
+    use crate::vibration::WheelRadiationRow;
     use crate::wheel::{ContactShape, ModeFamily, WheelMode};
 
     fn wheel() -> ModalWheel {
@@ -219,25 +219,22 @@ mod tests {
             power_axial_w: 0.8 * power,
             power_radial_w: 0.3 * power,
         };
-        let table = WheelRadiationTable {
-            air_density_kg_per_m3: 1.21,
-            sound_speed_m_per_s: 343.0,
+        let air = crate::radiation::RadiationSettings {
+            medium: crate::radiation::Medium::air(),
             elements_per_wavelength: 10.0,
-            modes: w
-                .modes
-                .iter()
-                .map(|m| ModeKey {
-                    n: m.order,
-                    frequency_hz: m.natural_frequency,
-                })
-                .collect(),
-            rows: vec![
+            ground_distance: 0.01,
+            sleeper: [2.5, 0.25],
+        };
+        let table = WheelRadiationTable::new(
+            &w,
+            &air,
+            vec![
                 row(0, 100.0, 2.0),
                 row(0, 125.0, 3.0),
                 row(1, 100.0, 5.0),
                 row(1, 125.0, 7.0),
             ],
-        };
+        );
         let radiator = WheelRadiator::new(&table).unwrap();
         assert_eq!(radiator.bands_hz(), &[100.0, 125.0]);
         let v = [Complex64::new(0.0, 2.0), Complex64::new(1.0, 1.0)];
