@@ -123,19 +123,19 @@ impl NoiseModel<'_> {
     pub fn power_at(&self, band: usize, frequency: f64) -> Result<[f64; 6]> {
         let omega = std::f64::consts::TAU * frequency;
         let [k_v, k_l] = self.contact_stiffness;
+        // The waves once: the contact receptance and the vibration integrals share them.
+        let waves = self.track.waves(frequency);
         let receptances = ContactReceptances {
             wheel: wheel_receptance(self.wheel, omega),
             contact: [(1.0 / k_v).into(), (1.0 / k_l).into()],
-            rail: self
-                .track
-                .contact_receptance(frequency, &self.contact_point),
+            rail: waves.contact_receptance(&self.contact_point),
         };
         let force = receptances.response()?.force;
         let wheel = self
             .wheel_radiation
             .power(band, &modal_velocities(self.wheel, omega, force));
-        let vertical = self.track.vertical.waves(frequency).squared_integral();
-        let lateral = self.track.lateral_waves(frequency).squared_integral();
+        let vertical = waves.vertical.squared_integral();
+        let lateral = waves.lateral.squared_integral();
         let sleeper_ratio = self
             .track
             .vertical

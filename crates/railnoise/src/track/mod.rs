@@ -30,9 +30,10 @@ pub use fit::{
     fit_receptance, fit_track, FitBand, FitCriterion, FitOptions, FitReport, RationalFit,
 };
 pub use lateral::{
-    ContactPoint, CoupledTrack, LateralParameters, TorsionWave, UIC60_CENTROID_ABOVE_SHEAR_CENTRE,
-    UIC60_FOOT_WIDTH, UIC60_HEAD_ABOVE_SHEAR_CENTRE, UIC60_LATERAL_SECOND_MOMENT,
-    UIC60_LATERAL_SHEAR_COEFFICIENT, UIC60_POLAR_MOMENT, UIC60_TORSION_CONSTANT,
+    ContactPoint, CoupledTrack, LateralParameters, TorsionWave, TrackWaves,
+    UIC60_CENTROID_ABOVE_SHEAR_CENTRE, UIC60_FOOT_WIDTH, UIC60_HEAD_ABOVE_SHEAR_CENTRE,
+    UIC60_LATERAL_SECOND_MOMENT, UIC60_LATERAL_SHEAR_COEFFICIENT, UIC60_POLAR_MOMENT,
+    UIC60_TORSION_CONSTANT,
 };
 pub use modal_form::modal_state_space;
 pub use model::TrackReceptance;

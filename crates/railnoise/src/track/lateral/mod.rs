@@ -202,16 +202,17 @@ impl CoupledTrack {
         frequency_hz: f64,
         contact: &ContactPoint,
     ) -> [[Complex64; 2]; 2] {
-        let vertical = self.vertical.point_receptance(frequency_hz);
-        let lateral = self.lateral_waves(frequency_hz).receptance(0.0);
-        let torsion = self.torsion_wave(frequency_hz).receptance(0.0);
-        let e = contact.lateral_offset;
-        let h = contact.height_above_shear_centre;
-        let cross = e * h * torsion;
-        [
-            [vertical + e * e * torsion, cross],
-            [cross, lateral + h * h * torsion],
-        ]
+        self.waves(frequency_hz).contact_receptance(contact)
+    }
+
+    /// The vertical, lateral and torsional waves from a point load at `frequency_hz`: what
+    /// both the contact receptance and the vibration integrals are made of.
+    pub fn waves(&self, frequency_hz: f64) -> TrackWaves {
+        TrackWaves {
+            vertical: self.vertical.waves(frequency_hz),
+            lateral: self.lateral_waves(frequency_hz),
+            torsion: self.torsion_wave(frequency_hz),
+        }
     }
 
     /// ∫|v_head(x)|² dx per unit lateral force² [m³/N²] at the contact height: the lateral
@@ -232,5 +233,32 @@ impl CoupledTrack {
             h * h * torsion.amplitude,
         ];
         wave_sum_squared_integral(&wavenumbers, &amplitudes)
+    }
+}
+
+/// The waves of the coupled track at one frequency ([`CoupledTrack::waves`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackWaves {
+    /// Vertical bending, per unit vertical force.
+    pub vertical: RailWaves,
+    /// Lateral bending of the shear centre, per unit lateral force.
+    pub lateral: RailWaves,
+    /// Torsion, per unit moment.
+    pub torsion: TorsionWave,
+}
+
+impl TrackWaves {
+    /// The rail receptance at `contact` ([`CoupledTrack::contact_receptance`]).
+    pub fn contact_receptance(&self, contact: &ContactPoint) -> [[Complex64; 2]; 2] {
+        let vertical = self.vertical.receptance(0.0);
+        let lateral = self.lateral.receptance(0.0);
+        let torsion = self.torsion.receptance(0.0);
+        let e = contact.lateral_offset;
+        let h = contact.height_above_shear_centre;
+        let cross = e * h * torsion;
+        [
+            [vertical + e * e * torsion, cross],
+            [cross, lateral + h * h * torsion],
+        ]
     }
 }
