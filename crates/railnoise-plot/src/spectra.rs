@@ -25,35 +25,41 @@ fn band_series(
     }
 }
 
-/// A case's speed and load, as titles give them.
-fn operating_point(outcome: &CaseOutcome) -> String {
-    format!(
-        "{:.0} km/h, W = {:.0} kN",
-        outcome.speed * 3.6,
-        outcome.response.summary.static_load / 1e3
-    )
-}
-
-/// The title's ending when every case runs at one speed and load (": 80 km/h, W = 100 kN"),
-/// and otherwise an empty ending with each case's point in its label.
+/// The labels of the curves and the title's ending: what every case shares (speed, load) goes
+/// in the title (", 80 km/h, W = 100 kN"), what differs goes after each case's label, unless
+/// the label says it already (cases named by their speed).
 fn labels_and_point(outcomes: &[CaseOutcome]) -> (Vec<String>, String) {
-    let points: Vec<String> = outcomes.iter().map(operating_point).collect();
-    let shared = points.windows(2).all(|w| w[0] == w[1]);
+    let speeds: Vec<String> = outcomes
+        .iter()
+        .map(|o| format!("{:.0} km/h", o.speed * 3.6))
+        .collect();
+    let loads: Vec<String> = outcomes
+        .iter()
+        .map(|o| format!("W = {:.0} kN", o.response.summary.static_load / 1e3))
+        .collect();
+    let shared = |values: &[String]| values.windows(2).all(|w| w[0] == w[1]);
+    let mut ending = String::new();
+    let mut varying: Vec<&[String]> = Vec::new();
+    for values in [&speeds[..], &loads[..]] {
+        match values.first() {
+            Some(value) if shared(values) => ending.push_str(&format!(", {value}")),
+            Some(_) => varying.push(values),
+            None => {}
+        }
+    }
     let labels = outcomes
         .iter()
-        .zip(&points)
-        .map(|(o, p)| {
-            if shared {
-                o.case.label.clone()
-            } else {
-                format!("{}, {p}", o.case.label)
+        .enumerate()
+        .map(|(i, o)| {
+            let mut label = o.case.label.clone();
+            for values in &varying {
+                if !label.contains(values[i].as_str()) {
+                    label.push_str(&format!(", {}", values[i]));
+                }
             }
+            label
         })
         .collect();
-    let ending = match points.first() {
-        Some(point) if shared => format!(", {point}"),
-        _ => String::new(),
-    };
     (labels, ending)
 }
 
