@@ -23,6 +23,8 @@ pub const MS: f64 = 1e-3;
 pub const US: f64 = 1e-6;
 /// N·s/m per kN·s/m.
 pub const KNS_PER_M: f64 = 1e3;
+/// m⁴ per cm⁴.
+pub const CM4: f64 = 1e-8;
 
 /// A unit in which a quantity is shown to people, with its size in SI.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -21,7 +21,12 @@
 //! [`crate::spectrum::band_mean`] cut at the wheel's natural frequencies. σ of each radiator
 //! is its band's value (at the band centre) throughout the band.
 //!
-//! Not yet checked against the paper's Figs. 20–23 (section 6.2).
+//! The same band means give the contact force, the velocities at the contact and under it
+//! ([`BandResponse`]), at R_b² ⟨|X|²⟩ for a response X per unit roughness amplitude.
+
+mod band;
+
+pub use band::{BandPower, BandResponse, SoundPowerLevels};
 
 use crate::error::{Error, Result};
 use crate::interaction::ContactReceptances;
@@ -35,6 +40,9 @@ use crate::wheel::ModalWheel;
 
 /// Relative accuracy of each band mean: 1e-4, 4e-4 dB.
 const BAND_TOLERANCE: f64 = 1e-4;
+
+/// How many quantities the band means integrate together ([`NoiseModel::response_at`]).
+const RESPONSES: usize = 13;
 
 /// One wheel on its track with everything the sound power needs, the radiation tables on the
 /// bands of the noise model.
@@ -62,65 +70,21 @@ pub struct NoiseModel<'a> {
     pub medium: Medium,
 }
 
-/// Sound power per component in one band [W].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BandPower {
-    /// Nominal band frequency [Hz].
-    pub band_hz: f64,
-    /// The wheel, whole surface motion.
-    pub wheel: f64,
-    /// The wheel's axial surface motion alone.
-    pub wheel_axial: f64,
-    /// The wheel's radial surface motion alone.
-    pub wheel_radial: f64,
-    /// The rail's vertical motion.
-    pub rail_vertical: f64,
-    /// The rail's lateral motion.
-    pub rail_lateral: f64,
-    /// The sleepers.
-    pub sleeper: f64,
-}
-
-impl BandPower {
-    /// Wheel, rail and sleepers together [W] (the wheel's whole motion; the rail's two
-    /// directions radiate incoherently).
-    pub fn total(&self) -> f64 {
-        self.wheel + self.rail_vertical + self.rail_lateral + self.sleeper
-    }
-
-    /// The components in the order wheel, wheel axial, wheel radial, rail vertical, rail
-    /// lateral, sleeper.
-    pub fn components(&self) -> [f64; 6] {
-        [
-            self.wheel,
-            self.wheel_axial,
-            self.wheel_radial,
-            self.rail_vertical,
-            self.rail_lateral,
-            self.sleeper,
-        ]
-    }
-
-    fn from_components(band_hz: f64, c: [f64; 6]) -> BandPower {
-        BandPower {
-            band_hz,
-            wheel: c[0],
-            wheel_axial: c[1],
-            wheel_radial: c[2],
-            rail_vertical: c[3],
-            rail_lateral: c[4],
-            sleeper: c[5],
-        }
-    }
-}
-
 impl NoiseModel<'_> {
     /// The power per component per unit roughness amplitude at `frequency` [Hz] in band
-    /// number `band` of the radiation tables.
+    /// number `band` of the radiation tables, in the order of [`BandPower::components`].
     ///
     /// # Errors
     /// A singular interaction ([`ContactReceptances::response`]).
     pub fn power_at(&self, band: usize, frequency: f64) -> Result<[f64; 6]> {
+        let all = self.response_at(band, frequency)?;
+        Ok(std::array::from_fn(|i| all[i]))
+    }
+
+    /// Everything per unit roughness amplitude at `frequency` [Hz] in band number `band`:
+    /// the six powers, then |F_v|², |F_l|², the wheel's and the rail's |v_v|², |v_l|² at the
+    /// contact and the sleeper's |v|² under it ([`BandResponse`]'s order).
+    fn response_at(&self, band: usize, frequency: f64) -> Result<[f64; RESPONSES]> {
         let omega = std::f64::consts::TAU * frequency;
         let [k_v, k_l] = self.contact_stiffness;
         // The waves once: the contact receptance and the vibration integrals share them.
@@ -130,7 +94,8 @@ impl NoiseModel<'_> {
             contact: [(1.0 / k_v).into(), (1.0 / k_l).into()],
             rail: waves.contact_receptance(&self.contact_point),
         };
-        let force = receptances.response()?.force;
+        let response = receptances.response()?;
+        let force = response.force;
         let wheel = self
             .wheel_radiation
             .power(band, &modal_velocities(self.wheel, omega, force));
@@ -142,12 +107,14 @@ impl NoiseModel<'_> {
             .sleeper_displacement_ratio(frequency)
             .norm_sqr();
         let rho_c = self.medium.impedance();
-        let half_omega_squared = 0.5 * omega * omega;
+        let omega_squared = omega * omega;
         let rail = &self.rail_radiation[band];
         let per_length = |sigma: f64, area: f64, force: f64, integral: f64| {
-            rho_c * sigma * area * half_omega_squared * force * integral
+            rho_c * sigma * area * 0.5 * omega_squared * force * integral
         };
         let (f_v, f_l) = (force[0].norm_sqr(), force[1].norm_sqr());
+        let velocity = |x: num_complex::Complex64| omega_squared * x.norm_sqr();
+        let rail_vertical_velocity = velocity(response.rail[0]);
         Ok([
             wheel.total,
             wheel.axial,
@@ -160,6 +127,13 @@ impl NoiseModel<'_> {
                 f_v,
                 sleeper_ratio * vertical,
             ),
+            f_v,
+            f_l,
+            velocity(response.wheel[0]),
+            velocity(response.wheel[1]),
+            rail_vertical_velocity,
+            velocity(response.rail[1]),
+            sleeper_ratio * rail_vertical_velocity,
         ])
     }
 
@@ -184,6 +158,21 @@ impl NoiseModel<'_> {
         roughness: &[f64],
         tolerance: f64,
     ) -> Result<Vec<BandPower>> {
+        let responses = self.band_responses(bands, roughness, tolerance)?;
+        Ok(responses.into_iter().map(|r| r.power).collect())
+    }
+
+    /// Power, force and velocities per band for the roughness mean squares `roughness` [m²],
+    /// each band mean to the relative `tolerance`.
+    ///
+    /// # Errors
+    /// As [`NoiseModel::band_powers`].
+    pub fn band_responses(
+        &self,
+        bands: &[Band],
+        roughness: &[f64],
+        tolerance: f64,
+    ) -> Result<Vec<BandResponse>> {
         self.check_bands(bands, roughness)?;
         let peaks: Vec<Peak> = self
             .wheel
@@ -200,21 +189,17 @@ impl NoiseModel<'_> {
             .map(|(b, band)| {
                 // A failure inside the quadrature is kept and returned after it.
                 let failure = Cell::new(None);
-                let power = |f: f64| {
-                    self.power_at(b, f).unwrap_or_else(|e| {
+                let response = |f: f64| {
+                    self.response_at(b, f).unwrap_or_else(|e| {
                         failure.set(Some(e));
-                        [0.0; 6]
+                        [0.0; RESPONSES]
                     })
                 };
-                let means = band_means(band.lower, band.upper, &peaks, tolerance, &power);
+                let means = band_means(band.lower, band.upper, &peaks, tolerance, &response);
                 if let Some(e) = failure.take() {
                     return Err(e);
                 }
-                let scale = 2.0 * roughness[b];
-                Ok(BandPower::from_components(
-                    band.nominal,
-                    means.map(|m| m * scale),
-                ))
+                Ok(BandResponse::from_means(band.nominal, roughness[b], &means))
             })
             .collect()
     }

@@ -72,6 +72,27 @@ impl ContactSpec {
         )
     }
 
+    /// The contact geometry for a wheel of the given radius [m]: the keys given, the
+    /// defaults of [`ContactGeometry::wu_thompson_2002`] for the rest (also when only the
+    /// constant is given: the noise stage needs a patch and a lateral stiffness).
+    pub fn geometry(&self, wheel_radius: f64) -> ContactGeometry {
+        let defaults = ContactGeometry::wu_thompson_2002();
+        ContactGeometry {
+            wheel_radius,
+            wheel_transverse_radius: self
+                .wheel_transverse_radius_m
+                .unwrap_or(defaults.wheel_transverse_radius),
+            rail_head_transverse_radius: self
+                .rail_head_transverse_radius_m
+                .unwrap_or(defaults.rail_head_transverse_radius),
+            youngs_modulus: self
+                .youngs_modulus_gpa
+                .map_or(defaults.youngs_modulus, |e| e * GPA),
+            poisson_ratio: self.poisson_ratio.unwrap_or(defaults.poisson_ratio),
+            method: self.method.unwrap_or_default(),
+        }
+    }
+
     /// The contact spring for a wheel of the given radius [m].
     ///
     /// # Errors
@@ -94,24 +115,7 @@ impl ContactSpec {
                     .to_string(),
             }),
             Some(constant) => HertzContact::new(constant * GN_PER_M1_5),
-            None => {
-                let defaults = ContactGeometry::wu_thompson_2002();
-                ContactGeometry {
-                    wheel_radius,
-                    wheel_transverse_radius: self
-                        .wheel_transverse_radius_m
-                        .unwrap_or(defaults.wheel_transverse_radius),
-                    rail_head_transverse_radius: self
-                        .rail_head_transverse_radius_m
-                        .unwrap_or(defaults.rail_head_transverse_radius),
-                    youngs_modulus: self
-                        .youngs_modulus_gpa
-                        .map_or(defaults.youngs_modulus, |e| e * GPA),
-                    poisson_ratio: self.poisson_ratio.unwrap_or(defaults.poisson_ratio),
-                    method: self.method.unwrap_or_default(),
-                }
-                .hertz_contact()
-            }
+            None => self.geometry(wheel_radius).hertz_contact(),
         }
     }
 }

@@ -6,8 +6,10 @@
 
 mod contact;
 mod defect;
+mod lateral;
 mod locate;
 mod modal_wheel;
+mod noise;
 mod radiation;
 mod ranges;
 mod receptance_checks;
@@ -18,9 +20,14 @@ mod wheel;
 
 pub use contact::ContactSpec;
 pub use defect::{kebab, DefectKind, DefectSpec, ReadFile};
+pub use lateral::{LateralTrackSpec, DEFAULT_CONTACT_OFFSET_MM};
 pub use modal_wheel::{
     FiniteElementWheel, HubName, ModalWheelSpec, SectionName, DEFAULT_AXLE_MASS_KG,
     DEFAULT_ELEMENT_SIZE_MM, DEFAULT_MAX_ELEMENTS,
+};
+pub use noise::{
+    ContactFilterSpec, DefectInput, NoiseSpec, RailRoughnessName, RollingRoughness, RoughnessSpec,
+    WheelRoughnessName, DEFAULT_BAND_TOLERANCE,
 };
 pub use radiation::{
     RadiationSpec, DEFAULT_ELEMENTS_PER_WAVELENGTH, DEFAULT_GROUND_DISTANCE_M, DEFAULT_SLEEPER_M,
@@ -47,6 +54,15 @@ use crate::units::{require_positive, Unit, KMH, KN, MM};
 
 /// The built-in reference scenario (also shipped as `scenarios/reference.toml`).
 pub const REFERENCE_SCENARIO: &str = include_str!("reference.toml");
+
+/// The built-in noise case of `railnoise noise` (also shipped as `scenarios/noise-fig20.toml`):
+/// the new 2 mm flat of Fig. 20(a) at 80 km/h and 100 kN, and the tread-braked roughness
+/// beside it.
+pub const NOISE_FIG20_SCENARIO: &str = include_str!("noise-fig20.toml");
+
+/// The built-in sweep of `railnoise noise-sweep` (also shipped as `scenarios/noise-fig21.toml`):
+/// Fig. 21, the four flats of Fig. 13 and the tread-braked roughness, 100 kN, 30–200 km/h.
+pub const NOISE_FIG21_SCENARIO: &str = include_str!("noise-fig21.toml");
 
 /// The `[vehicle]` table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -88,6 +104,15 @@ pub struct Scenario {
     /// The air and the track's radiators.
     #[serde(default, skip_serializing_if = "is_default")]
     pub radiation: RadiationSpec,
+    /// The rolling-noise roughness.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub roughness: RoughnessSpec,
+    /// The contact filter of the rolling-noise roughness.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub contact_filter: ContactFilterSpec,
+    /// The noise stage's sources and accuracy.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub noise: NoiseSpec,
     /// The defect cases.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub defect: Vec<DefectSpec>,
@@ -216,6 +241,12 @@ impl Scenario {
         self.radiation
             .check(&mut checker)
             .map_err(|e| e.within("[radiation]"))?;
+        self.contact_filter
+            .check(&mut checker)
+            .map_err(|e| e.within("[contact_filter]"))?;
+        self.noise
+            .check(&mut checker)
+            .map_err(|e| e.within("[noise]"))?;
         for (i, spec) in self.defect.iter().enumerate() {
             spec.check(&mut checker, self.wheel_radius_or_default())
                 .map_err(|e| e.within(defect_context(i, spec)))?;

@@ -6,13 +6,14 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::lateral::LateralTrackSpec;
 use super::receptance_checks::{check_rational, require_passive};
 use crate::error::{Error, Result};
 use crate::interaction::MAX_TRACK_ORDER;
 use crate::scenario::{keyed, Checker};
 use crate::track::{
-    fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, Foundation, RationalFit,
-    RationalReceptance, TrackParameters, TrackStateSpace,
+    fit_track, BeamTheory, ContactPoint, CoupledTrack, FitBand, FitCriterion, FitOptions,
+    Foundation, RationalFit, RationalReceptance, TrackParameters, TrackStateSpace,
 };
 use crate::units::count_error;
 
@@ -50,7 +51,11 @@ const FIT_POINTS_PER_DECADE: f64 = 100.0;
 pub enum TrackSpec {
     /// Eq. (7) with the coefficients of Fig. 6; no other key.
     #[serde(rename = "wu-thompson-2002")]
-    WuThompson2002 {},
+    WuThompson2002 {
+        /// `[track.lateral]`, for the noise stage (which uses Table 1 for this model).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        lateral: Option<LateralTrackSpec>,
+    },
     /// Eq. (7) with user coefficients.
     #[serde(rename = "rational")]
     Rational {
@@ -58,6 +63,9 @@ pub enum TrackSpec {
         numerator_si: Vec<f64>,
         /// a₁ … a_N of eq. (7), SI, highest power first, the leading 1 omitted.
         denominator_si: Vec<f64>,
+        /// `[track.lateral]`, for the noise stage (which uses Table 1 for this model).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        lateral: Option<LateralTrackSpec>,
     },
     /// The physical track of Table 1, any key overriding, fitted by eq. (7).
     #[serde(rename = "table-1")]
@@ -128,6 +136,10 @@ pub struct Table1Track {
     /// `"sanathanan-koerner"` (default), `"least-squares"` or `"minimax"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_criterion: Option<FitCriterion>,
+    /// `[track.lateral]`: lateral bending, torsion and the contact position, for the noise
+    /// stage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<LateralTrackSpec>,
 }
 
 /// `[track]` with `model = "continuous"`: every physical key required.
@@ -176,6 +188,10 @@ pub struct ContinuousTrack {
     /// `"sanathanan-koerner"` (default), `"least-squares"` or `"minimax"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_criterion: Option<FitCriterion>,
+    /// `[track.lateral]`: lateral bending, torsion and the contact position, for the noise
+    /// stage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<LateralTrackSpec>,
 }
 
 /// The fit keys, whichever physical model carries them.
@@ -212,7 +228,7 @@ impl TrackSpec {
     /// Which model.
     pub fn model(&self) -> TrackModelName {
         match self {
-            TrackSpec::WuThompson2002 {} => TrackModelName::WuThompson2002,
+            TrackSpec::WuThompson2002 { .. } => TrackModelName::WuThompson2002,
             TrackSpec::Rational { .. } => TrackModelName::Rational,
             TrackSpec::Table1(_) => TrackModelName::Table1,
             TrackSpec::Continuous(_) => TrackModelName::Continuous,
@@ -234,7 +250,7 @@ impl TrackSpec {
             criterion,
         };
         match self {
-            TrackSpec::WuThompson2002 {} | TrackSpec::Rational { .. } => None,
+            TrackSpec::WuThompson2002 { .. } | TrackSpec::Rational { .. } => None,
             TrackSpec::Table1(t) => Some(keys(
                 t.fit_band_hz,
                 t.fit_order,
@@ -250,16 +266,64 @@ impl TrackSpec {
         }
     }
 
+    /// The `[track.lateral]` table, if any.
+    pub fn lateral(&self) -> Option<&LateralTrackSpec> {
+        match self {
+            TrackSpec::WuThompson2002 { lateral } | TrackSpec::Rational { lateral, .. } => {
+                lateral.as_ref()
+            }
+            TrackSpec::Table1(t) => t.lateral.as_ref(),
+            TrackSpec::Continuous(t) => t.lateral.as_ref(),
+        }
+    }
+
+    /// The track in three directions for the noise stage: this table's physical track, or
+    /// Table 1's for the rational models (a receptance alone has no waves to radiate), with
+    /// `[track.lateral]` beside it.
+    ///
+    /// # Errors
+    /// Invalid values, named by their key, with the table.
+    pub fn coupled_track(&self) -> Result<CoupledTrack> {
+        let vertical = match self {
+            TrackSpec::WuThompson2002 { .. } | TrackSpec::Rational { .. } => {
+                TrackParameters::table_1()
+            }
+            TrackSpec::Table1(t) => t.physical(),
+            TrackSpec::Continuous(t) => t.physical(),
+        };
+        vertical
+            .validate()
+            .map_err(|e| keyed(TABLE, e).within(TABLE))?;
+        let lateral = self
+            .lateral()
+            .cloned()
+            .unwrap_or_default()
+            .parameters(&vertical)
+            .map_err(|e| e.within("[track.lateral]"))?;
+        Ok(CoupledTrack { vertical, lateral })
+    }
+
+    /// Where the contact sits on the rail head (`[track.lateral]`).
+    pub fn contact_point(&self) -> ContactPoint {
+        self.lateral().cloned().unwrap_or_default().contact_point()
+    }
+
     /// Checks every physical key against its range.
     ///
     /// # Errors
     /// The first value outside its domain or, unless allowed, its plausible range.
     pub fn check(&self, checker: &mut Checker) -> Result<()> {
+        if let Some(lateral) = self.lateral() {
+            lateral
+                .check(checker)
+                .map_err(|e| e.within("[track.lateral]"))?;
+        }
         match self {
-            TrackSpec::WuThompson2002 {} => return Ok(()),
+            TrackSpec::WuThompson2002 { .. } => return Ok(()),
             TrackSpec::Rational {
                 numerator_si,
                 denominator_si,
+                ..
             } => return check_rational(numerator_si, denominator_si, checker),
             TrackSpec::Table1(t) => t.check(checker)?,
             TrackSpec::Continuous(t) => t.check(checker)?,
@@ -282,7 +346,7 @@ impl TrackSpec {
 
     fn unlocated_track_model(&self) -> Result<PreparedTrack> {
         let physical = match self {
-            TrackSpec::WuThompson2002 {} => {
+            TrackSpec::WuThompson2002 { .. } => {
                 return Ok(PreparedTrack::rational(
                     RationalReceptance::wu_thompson_2002(),
                 ))
@@ -290,6 +354,7 @@ impl TrackSpec {
             TrackSpec::Rational {
                 numerator_si,
                 denominator_si,
+                ..
             } => {
                 let receptance =
                     RationalReceptance::new(numerator_si.clone(), denominator_si.clone())?;

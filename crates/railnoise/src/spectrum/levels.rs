@@ -13,15 +13,19 @@ pub enum Reference {
     Displacement,
     /// Velocity: 10⁻⁹ m/s (ISO 1683).
     Velocity,
+    /// Sound power: 1 pW (ISO 1683); its "mean square" is the power itself [W].
+    Power,
 }
 
 impl Reference {
-    /// The reference value in SI (N, m or m/s).
+    /// The reference value in SI (N, m or m/s); for power √(1 pW) = 1e-6 √W, since
+    /// [`level_db`] squares it.
     pub fn value(self) -> f64 {
         match self {
             Reference::Force => 1.0,
             Reference::Displacement => 1e-6,
             Reference::Velocity => 1e-9,
+            Reference::Power => 1e-6,
         }
     }
 
@@ -31,6 +35,7 @@ impl Reference {
             Reference::Force => "1 N",
             Reference::Displacement => "1 µm",
             Reference::Velocity => "1e-9 m/s",
+            Reference::Power => "1 pW",
         }
     }
 }

@@ -39,6 +39,7 @@
 //! ```
 
 mod hybrid;
+mod noise;
 mod outcome;
 mod radiation;
 mod rows;
@@ -49,6 +50,10 @@ mod wheel_radiation;
 pub use crate::radiation::{RadiationSettings, RailRadiationRow, SleeperRadiationRow};
 pub use crate::vibration::{ModeKey, WheelRadiationRow, WheelRadiationTable};
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
+pub use noise::{
+    noise_sources, noise_sweep, noise_sweep_steps, sensitivity, DefectRun, NoiseBand, NoiseOutcome,
+    NoiseSetup, NoiseSource, SensitivityRow, SENSITIVITY_OFFSETS_MM, SENSITIVITY_PAD_FACTORS,
+};
 pub use outcome::{
     largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
     OVERALL_BAND_RANGE_HZ,

@@ -6,5 +6,5 @@
 mod table;
 pub mod wheel;
 
-pub use table::{ModeKey, WheelRadiationRow, WheelRadiationTable};
+pub use table::{ModeKey, WheelRadiationRow, WheelRadiationTable, PRESET_RADIATION_JSON};
 pub use wheel::{modal_velocities, wheel_receptance, WheelPower, WheelRadiator};

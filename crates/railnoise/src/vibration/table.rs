@@ -75,7 +75,29 @@ pub struct WheelRadiationTable {
 /// six significant digits a modes file written by hand may keep.
 const SAME_FREQUENCY: f64 = 1e-6;
 
+/// The radiation table of the UIC 920 mm preset wheel (the default `[modal_wheel]`) in air at
+/// the default `[radiation]` settings on the 24 bands 50 Hz–10 kHz, as `railnoise radiation`
+/// writes it (`radiation.json`): 12 s of boundary elements on two cores, so shipped. The test
+/// `the_shipped_preset_table_is_the_computed_one` recomputes it.
+pub const PRESET_RADIATION_JSON: &str = include_str!("../../data/uic920_preset_radiation.json");
+
 impl WheelRadiationTable {
+    /// The shipped table of the preset wheel ([`PRESET_RADIATION_JSON`]) if it belongs to
+    /// `wheel`, `settings` and `bands` ([`WheelRadiationTable::check_matches`]), else `None`
+    /// (the table must be computed).
+    pub fn preset_for(
+        wheel: &ModalWheel,
+        settings: &RadiationSettings,
+        bands: &[Band],
+    ) -> Option<WheelRadiationTable> {
+        let table = WheelRadiationTable::from_json(PRESET_RADIATION_JSON)
+            .expect("the shipped preset table parses");
+        table
+            .check_matches(wheel, settings, bands)
+            .is_ok()
+            .then_some(table)
+    }
+
     /// The table of `rows` computed for `wheel` with `settings`.
     pub fn new(
         wheel: &ModalWheel,

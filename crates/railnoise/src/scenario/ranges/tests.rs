@@ -20,6 +20,7 @@ fn every_range_is_ordered_and_keys_are_unique() {
 #[test]
 fn the_readme_lists_every_range() {
     let readme = include_str!("../../../../../README.md");
+    let mut missing = Vec::new();
     for r in RANGES {
         let table = if r.table.is_empty() {
             "(top level)".to_string()
@@ -42,8 +43,11 @@ fn the_readme_lists_every_range() {
             r.unit.number(r.low),
             r.unit.number(r.high)
         );
-        assert!(readme.contains(&row), "README lacks {row}");
+        if !readme.contains(&row) {
+            missing.push(row);
+        }
     }
+    assert!(missing.is_empty(), "README lacks\n{}", missing.join("\n"));
 }
 
 #[test]
