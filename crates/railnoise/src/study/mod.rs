@@ -51,8 +51,9 @@ pub use crate::radiation::{RadiationSettings, RailRadiationRow, SleeperRadiation
 pub use crate::vibration::{ModeKey, WheelRadiationRow, WheelRadiationTable};
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 pub use noise::{
-    noise_sources, noise_sweep, noise_sweep_steps, sensitivity, DefectRun, NoiseBand, NoiseOutcome,
-    NoiseSetup, NoiseSource, SensitivityRow, SENSITIVITY_OFFSETS_MM, SENSITIVITY_PAD_FACTORS,
+    noise_sources, noise_sweep, noise_sweep_steps, sensitivity, slope_per_decade, DefectRun,
+    NoiseBand, NoiseOutcome, NoiseSetup, NoiseSource, SensitivityRow, SENSITIVITY_OFFSETS_MM,
+    SENSITIVITY_PAD_FACTORS,
 };
 pub use outcome::{
     largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,

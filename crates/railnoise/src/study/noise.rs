@@ -508,3 +508,35 @@ pub fn sensitivity(setup: &NoiseSetup, outcome: &NoiseOutcome) -> Result<Vec<Sen
     }
     Ok(rows)
 }
+
+/// The least-squares slope of levels [dB] against log₁₀ of speed [dB per decade of speed]:
+/// 30 for a level rising as 30 lg V. `None` for fewer than two distinct speeds.
+pub fn slope_per_decade(speeds_kmh: &[f64], levels_db: &[f64]) -> Option<f64> {
+    let x: Vec<f64> = speeds_kmh.iter().map(|v| v.log10()).collect();
+    let n = x.len().min(levels_db.len()) as f64;
+    let mean_x = x.iter().sum::<f64>() / n;
+    let mean_y = levels_db.iter().take(x.len()).sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (xi, yi) in x.iter().zip(levels_db) {
+        sxy += (xi - mean_x) * (yi - mean_y);
+        sxx += (xi - mean_x) * (xi - mean_x);
+    }
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_level_rising_as_30_lg_v_has_a_slope_of_30() {
+        let speeds = [30.0, 60.0, 120.0];
+        let levels: Vec<f64> = speeds
+            .iter()
+            .map(|v: &f64| 90.0 + 30.0 * v.log10())
+            .collect();
+        let slope = slope_per_decade(&speeds, &levels).unwrap();
+        assert!((slope - 30.0).abs() < 1e-12, "{slope}");
+        assert_eq!(slope_per_decade(&[80.0, 80.0], &[1.0, 2.0]), None);
+    }
+}
