@@ -21,6 +21,7 @@
 mod grid;
 mod hybrid_check;
 mod load;
+mod noise;
 mod output;
 mod radiation;
 mod report;
@@ -149,14 +150,79 @@ enum Command {
         #[arg(long)]
         skip_wheel: bool,
     },
+    /// Sound power of one wheel and its track per band, from each source of a scenario: its
+    /// rolling roughness ([roughness], [contact_filter]) and each [[defect]] through its
+    /// equivalent roughness (eq. 10), like Fig. 20.
+    ///
+    /// With no scenario, the Fig. 20 case: a new 2 mm flat and the tread-braked roughness
+    /// beside it, 100 kN, 80 km/h, the UIC 920 mm wheel preset on the Table 1 track.
+    Noise {
+        /// Scenario file (TOML); omit it for the Fig. 20 case.
+        scenario: Option<PathBuf>,
+        /// Speeds [km/h] (start:stop:step, a comma list, or one value); default the
+        /// scenario's speed_kmh.
+        #[arg(long, allow_hyphen_values = true)]
+        speeds_kmh: Option<String>,
+        /// What excites the model for a defect; default [noise] input, else the equivalent
+        /// roughness.
+        #[arg(long, value_enum)]
+        input: Option<NoiseInput>,
+        /// Directory for noise.csv, noise_components.csv, noise_sensitivity.csv,
+        /// noise_summary.json and the plots noise_spectra and noise_components (.svg, .png).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// A-weighted sound power of every source over speeds and loads, in parallel, with its
+    /// slope against speed, like Figs. 21 and 23.
+    ///
+    /// With no scenario, Fig. 21: the four flats of Fig. 13 and the tread-braked roughness,
+    /// 100 kN, 30–200 km/h in steps of 10.
+    NoiseSweep {
+        /// Scenario file (TOML); omit it for Fig. 21.
+        scenario: Option<PathBuf>,
+        /// Speeds [km/h]; default [noise] speeds_kmh, else 30:200:10.
+        #[arg(long, allow_hyphen_values = true)]
+        speeds_kmh: Option<String>,
+        /// Static wheel loads [kN]; default [noise] loads_kn, else the scenario's load.
+        #[arg(long, allow_hyphen_values = true)]
+        loads_kn: Option<String>,
+        /// `x0`: also the flats' noise from their relative displacement input x0 beside the
+        /// equivalent roughness (Fig. 22; rows labelled "<flat>, x0 input").
+        #[arg(long, value_enum)]
+        input: Option<NoiseInput>,
+        /// Directory for noise_sweep.csv, noise_slopes.csv and the plot noise_sweep (with
+        /// --input x0 also noise_sweep_x0) as .svg and .png.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
     /// Print a commented scenario to start from: `railnoise template run > my.toml`.
     ///
     /// It runs as printed; every optional key is there, commented out at its default.
     Template {
-        /// Which: run (also for sweep and hybrid-check), contact, track or wheel-modes.
+        /// Which: run (also for sweep and hybrid-check), contact, track, wheel-modes, radiation
+        /// or noise (also for noise-sweep).
         #[arg(value_enum, default_value_t = template::Template::Run)]
         which: template::Template,
     },
+}
+
+/// What excites the noise model for a defect.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum NoiseInput {
+    /// The equivalent roughness of eq. (10) from the time-domain run (the paper's method).
+    EquivalentRoughness,
+    /// The defect's relative displacement input x0 (ignores the loss of contact).
+    X0,
+}
+
+impl NoiseInput {
+    fn library(self) -> railnoise::scenario::DefectInput {
+        use railnoise::scenario::DefectInput;
+        match self {
+            NoiseInput::EquivalentRoughness => DefectInput::EquivalentRoughness,
+            NoiseInput::X0 => DefectInput::X0,
+        }
+    }
 }
 
 /// Which steps `railnoise run` writes to time_history.csv.
@@ -306,6 +372,30 @@ fn execute(command: Command) -> anyhow::Result<()> {
             out,
             skip_wheel,
         } => radiation::radiation(scenario.as_deref(), &out, skip_wheel),
+        Command::Noise {
+            scenario,
+            speeds_kmh,
+            input,
+            out,
+        } => noise::noise_command(
+            scenario.as_deref(),
+            speeds_kmh.as_deref(),
+            input.map(NoiseInput::library),
+            &out,
+        ),
+        Command::NoiseSweep {
+            scenario,
+            speeds_kmh,
+            loads_kn,
+            input,
+            out,
+        } => noise::noise_sweep_command(
+            scenario.as_deref(),
+            speeds_kmh.as_deref(),
+            loads_kn.as_deref(),
+            input.map(NoiseInput::library),
+            &out,
+        ),
         Command::Template { which } => {
             template::template(which);
             Ok(())

@@ -36,7 +36,7 @@ fn read_bounded(path: &Path, limit: u64) -> Result<String, String> {
 
 /// Reads the scenario file. A pipe is allowed here (`railnoise run <(generate)`), since the
 /// size bound ends an endless one.
-fn read_scenario(path: &Path) -> Result<String> {
+pub(crate) fn read_scenario(path: &Path) -> Result<String> {
     read_bounded(path, MAX_SCENARIO_BYTES)
         .map_err(|e| InputError(format!("cannot read the scenario {}: {e}", path.display())).into())
 }
@@ -87,7 +87,7 @@ pub fn located<T>(source: &str, result: railnoise::Result<T>) -> Result<T> {
 }
 
 /// Prints warnings to standard error, each once.
-fn warn(warnings: &[String]) {
+pub(crate) fn warn(warnings: &[String]) {
     let mut seen = std::collections::HashSet::new();
     for warning in warnings {
         if seen.insert(warning) {

@@ -55,7 +55,9 @@ pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Resul
             &bands,
             spec.radiation_file.as_deref(),
             (&directory, &source),
-        )?;
+            false,
+        )?
+        .0;
         let title = format!(
             "Wheel, {} modes below {} Hz",
             wheel.modes.len(),
@@ -78,7 +80,7 @@ pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Resul
 }
 
 /// The rail outline the scenario names, or the UIC 60's, with its name.
-fn rail_outline(
+pub(crate) fn rail_outline(
     spec: &RadiationSpec,
     directory: &Path,
     source: &str,

@@ -15,6 +15,8 @@ pub enum Template {
     WheelModes,
     /// The air and the radiators for `radiation`.
     Radiation,
+    /// A flat and the rolling noise beside it for `noise` and `noise-sweep`.
+    Noise,
 }
 
 impl Template {
@@ -27,6 +29,7 @@ impl Template {
             Template::Track => include_str!("../templates/track.toml"),
             Template::WheelModes => include_str!("../templates/wheel-modes.toml"),
             Template::Radiation => include_str!("../templates/radiation.toml"),
+            Template::Noise => include_str!("../templates/noise.toml"),
         }
     }
 }

@@ -33,15 +33,39 @@ pub fn wheel_of(
     crate::wheel_modes::solve(spec, radius, &read_file).with_context(|| format!("in {source}"))
 }
 
+/// Where a wheel's radiation table came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TableSource {
+    /// `[radiation] radiation_file`.
+    File(String),
+    /// The table shipped for the preset wheel.
+    Preset,
+    /// Computed by boundary elements.
+    Computed,
+}
+
+impl TableSource {
+    /// In words, for messages and summaries.
+    pub fn describe(&self) -> String {
+        match self {
+            TableSource::File(name) => format!("read from {name}"),
+            TableSource::Preset => "the shipped table of the UIC 920 mm preset".to_string(),
+            TableSource::Computed => "computed by boundary elements".to_string(),
+        }
+    }
+}
+
 /// The wheel's radiation table: read from `radiation_file` when the scenario names one (and
-/// checked against the wheel, the air and the bands), else computed.
+/// checked against the wheel, the air and the bands); else, with `use_preset`, the shipped
+/// table when it belongs to this wheel, air and bands; else computed.
 pub fn table(
     wheel: &ModalWheel,
     settings: &RadiationSettings,
     bands: &[Band],
     radiation_file: Option<&str>,
     (directory, source): (&Path, &str),
-) -> Result<WheelRadiationTable> {
+    use_preset: bool,
+) -> Result<(WheelRadiationTable, TableSource)> {
     if let Some(name) = radiation_file {
         let text = read_named(directory, "radiation_file", name)
             .map_err(crate::InputError)
@@ -54,7 +78,12 @@ pub fn table(
                 .map_err(|e| e.within(place)),
         )?;
         say(format!("{source}: the wheel's radiation read from {name}"));
-        return Ok(table);
+        return Ok((table, TableSource::File(name.to_string())));
+    }
+    if use_preset {
+        if let Some(table) = WheelRadiationTable::preset_for(wheel, settings, bands) {
+            return Ok((table, TableSource::Preset));
+        }
     }
     let progress = ProgressBar::new(bands.len() as u64).with_style(
         ProgressStyle::with_template(
@@ -65,7 +94,10 @@ pub fn table(
     let rows = wheel_radiation(wheel, settings, bands, &|| progress.inc(1));
     progress.finish_and_clear();
     let rows = located(source, rows)?;
-    Ok(WheelRadiationTable::new(wheel, settings, rows))
+    Ok((
+        WheelRadiationTable::new(wheel, settings, rows),
+        TableSource::Computed,
+    ))
 }
 
 /// Adds `wheel_radiation.csv`, `radiation.json` and the plot to `outputs`.

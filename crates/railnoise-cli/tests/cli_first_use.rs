@@ -229,13 +229,14 @@ fn uncommented(template: &str) -> String {
 }
 
 #[test]
-fn the_track_wheel_modes_and_radiation_templates_run_with_every_key_uncommented() {
+fn the_track_wheel_modes_radiation_and_noise_templates_run_with_every_key_uncommented() {
     let dir = tempfile::tempdir().unwrap();
     // The radiation template has no wheel keys: its wheel is the preset, run elsewhere.
     for (which, extra) in [
         ("track", None),
         ("wheel-modes", None),
         ("radiation", Some("--skip-wheel")),
+        ("noise", None),
     ] {
         let template = stdout_of(&["template", which], dir.path());
         for (name, text) in [("t", template.clone()), ("u", uncommented(&template))] {

@@ -1,66 +1,66 @@
-//! Noise benchmarks: one sound-power spectrum of a wheel and its track.
+//! Noise benchmarks: one sound-power spectrum of a wheel and its track, and Fig. 21.
 //!
-//! `cargo bench -p railnoise --bench noise`. Target (issue 11): one spectrum, all components,
-//! the finite-element wheel with its radiation table computed beforehand, ≤ 50 ms on one core.
+//! `cargo bench -p railnoise --bench noise`. Targets (issue 11): one spectrum, all components,
+//! the finite-element wheel with its radiation table computed beforehand, ≤ 50 ms on one core;
+//! Fig. 21 (the four flats of Fig. 13 and the tread-braked roughness × 10 speeds, with the
+//! time-domain runs) ≤ 3 s on two cores.
 
 use divan::Bencher;
-use railnoise::contact::{lateral_contact_stiffness, ContactGeometry};
-use railnoise::noise::NoiseModel;
-use railnoise::radiation::{uic60_outline, Section};
-use railnoise::scenario::{ModalWheelSpec, RadiationSpec};
+use railnoise::radiation::uic60_outline;
+use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
 use railnoise::study::{
-    radiation_bands, rail_radiation, sleeper_radiation, wheel_radiation, WheelRadiationTable,
+    noise_sources, noise_sweep, radiation_bands, NoiseSetup, WheelRadiationTable,
 };
-use railnoise::track::{ContactPoint, CoupledTrack};
-use railnoise::vibration::WheelRadiator;
 
 fn main() {
     divan::main();
 }
 
-/// The preset wheel (34 modes below 6 kHz) on the Table 1 track, 100 kN, contact 10 mm off the
-/// crown, the 24 bands 50 Hz–10 kHz at 0 dB of roughness. Band powers run one band after
+/// The Fig. 21 scenario's noise model: the preset wheel (34 modes below 6 kHz, its shipped
+/// radiation table) on the Table 1 track, contact 10 mm off the crown, 24 bands 50 Hz–10 kHz.
+fn setup(scenario: &Scenario) -> NoiseSetup {
+    let wheel = scenario
+        .modal_wheel
+        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
+        .unwrap();
+    let settings = scenario.radiation.settings().unwrap();
+    let bands = radiation_bands();
+    let table = WheelRadiationTable::preset_for(&wheel, &settings, &bands).unwrap();
+    NoiseSetup::new(scenario, wheel, &table, &uic60_outline(), &bands).unwrap()
+}
+
+/// One spectrum at 100 kN and 0 dB of roughness in every band. Band means run one band after
 /// another: one core.
 #[divan::bench(sample_count = 10)]
 fn one_spectrum_preset_wheel_24_bands(bencher: Bencher) {
-    let wheel = ModalWheelSpec::default()
-        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-        .unwrap();
-    let bands = radiation_bands();
-    let settings = RadiationSpec::default().settings().unwrap();
-    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
-    let radiator = WheelRadiator::new(&WheelRadiationTable::new(&wheel, &settings, rows)).unwrap();
-    let geometry = ContactGeometry::wu_thompson_2002();
-    let vertical = geometry
-        .hertz_contact()
-        .unwrap()
-        .linearised_stiffness(100e3)
-        .unwrap();
-    let track = CoupledTrack::table_1();
-    let rail = rail_radiation(&uic60_outline(), &settings, &bands).unwrap();
-    let sleeper = sleeper_radiation(&settings, &bands);
-    let model = NoiseModel {
-        wheel: &wheel,
-        wheel_radiation: &radiator,
-        track: &track,
-        contact_point: ContactPoint {
-            lateral_offset: 0.01,
-            ..ContactPoint::uic60_crown()
-        },
-        contact_stiffness: [
-            vertical,
-            lateral_contact_stiffness(&geometry, 100e3).unwrap(),
-        ],
-        rail_radiation: &rail,
-        rail_perimeter: Section::new(&uic60_outline()).unwrap().perimeter(),
-        sleeper_radiation: &sleeper,
-        sleeper_area_per_length: 0.5 * 2.5 * 0.25 / 0.6,
-        medium: settings.medium,
-    };
-    let roughness = vec![1e-12; bands.len()];
+    let scenario = Scenario::from_toml(NOISE_FIG21_SCENARIO).unwrap();
+    let setup = setup(&scenario);
+    let roughness = vec![1e-12; setup.bands.len()];
     bencher.bench(|| {
-        divan::black_box(&model)
-            .band_powers(&bands, &roughness)
+        divan::black_box(&setup)
+            .responses(100e3, &roughness)
             .unwrap()
+    });
+}
+
+/// Fig. 21 at 10 speeds, 30–120 km/h: the four flats' time-domain runs and the five sources'
+/// spectra, on every core (two here); the wheel's modes and the setup are prepared once, as
+/// the command prepares them (about 0.8 s and 0.2 s of it, not timed).
+#[divan::bench(sample_count = 5)]
+fn fig21_four_flats_and_roughness_10_speeds(bencher: Bencher) {
+    let scenario = Scenario::from_toml(NOISE_FIG21_SCENARIO).unwrap();
+    let setup = setup(&scenario);
+    let sources = noise_sources(&scenario, &|_| Err("no files".into())).unwrap();
+    let speeds: Vec<f64> = (3..=12).map(|i| 10.0 * f64::from(i)).collect();
+    bencher.bench(|| {
+        noise_sweep(
+            divan::black_box(&setup),
+            &sources,
+            &speeds,
+            &[100.0],
+            DefectInput::EquivalentRoughness,
+            &|| {},
+        )
+        .unwrap()
     });
 }

@@ -211,3 +211,37 @@ fn a_mesh_beyond_the_solver_is_refused_before_it_is_built() {
         "{error}"
     );
 }
+
+#[test]
+fn the_shipped_preset_table_is_the_computed_one() {
+    // The noise commands read the preset wheel's radiation from the shipped table instead of
+    // 12 s of boundary elements: it must be what they would compute, to round-off (the
+    // solver's sums in another order on another machine move the last digits only).
+    let wheel = preset_wheel();
+    let settings = settings(10.0);
+    let bands = radiation_bands();
+    let shipped = WheelRadiationTable::preset_for(&wheel, &settings, &bands)
+        .expect("the shipped table belongs to the preset wheel, the default air and bands");
+    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
+    assert_eq!(shipped.rows.len(), rows.len());
+    let worst = shipped
+        .rows
+        .iter()
+        .zip(&rows)
+        .map(|(a, b)| {
+            assert_eq!((a.mode, a.band_hz), (b.mode, b.band_hz));
+            let relative = |x: f64, y: f64| (x - y).abs() / x.abs().max(y.abs()).max(1e-300);
+            relative(a.power_w, b.power_w).max(relative(a.sigma, b.sigma))
+        })
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "largest relative difference {worst:e}");
+    // Another air is another table: the commands then compute it.
+    let warm = RadiationSettings {
+        medium: railnoise::radiation::Medium {
+            sound_speed: 349.0,
+            ..settings.medium
+        },
+        ..settings
+    };
+    assert!(WheelRadiationTable::preset_for(&wheel, &warm, &bands).is_none());
+}

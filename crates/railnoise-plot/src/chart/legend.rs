@@ -68,7 +68,11 @@ pub(super) fn legend_entries(panels: &[Panel], limit: u32) -> Result<(Vec<Vec<En
     for panel in panels {
         let mut panel_entries = Vec::new();
         for (i, series) in panel.series.iter().enumerate() {
-            let look = Look::of(i, series.stroke, finite_points(panel, series).len());
+            let look = Look::of(
+                series.colour.unwrap_or(i),
+                series.stroke,
+                finite_points(panel, series).len(),
+            );
             if series.label.trim().is_empty() {
                 continue;
             }
@@ -194,6 +198,14 @@ pub(super) fn draw_sample<DB: DrawingBackend>(
     look: Look,
     (x, y): (i32, i32),
 ) -> Result<()> {
+    if look.filled {
+        let half = LEGEND_LINE / 2 - 2;
+        area.draw(&Rectangle::new(
+            [(x, y - half), (x + SAMPLE, y + half)],
+            look.fill(),
+        ))
+        .map_err(plot_error)?;
+    }
     if let Some(dashes) = look.dashes {
         area.draw(&PatternPath {
             points: vec![(x, y), (x + SAMPLE, y)],

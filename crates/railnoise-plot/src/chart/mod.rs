@@ -22,7 +22,7 @@ use figure::svg_of;
 pub use figure::{figure, Drawing, Figure};
 use legend::*;
 use style::*;
-pub use ticks::{format_log_tick, format_tick, linear_ticks, TICKS};
+pub use ticks::{format_log_tick, format_tick, linear_ticks, log_key_points, TICKS};
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -33,6 +33,10 @@ pub enum Stroke {
     Dashed,
     /// Markers only, no line.
     Points,
+    /// A solid line with the area down to the previous stacked series of the panel (or to
+    /// the bottom of the axes, for the first) filled in its colour: for quantities that add
+    /// up, drawn as running totals in the order they add.
+    Stacked,
 }
 
 /// One curve.
@@ -46,6 +50,9 @@ pub struct Series {
     pub y: Vec<f64>,
     /// Line style.
     pub stroke: Stroke,
+    /// The palette entry to draw it in, to pair it with another series (a quantity and its
+    /// estimate); `None` for the series' own place in the panel.
+    pub colour: Option<usize>,
 }
 
 impl Series {
@@ -56,6 +63,7 @@ impl Series {
             x,
             y,
             stroke: Stroke::Solid,
+            colour: None,
         }
     }
 
@@ -66,6 +74,24 @@ impl Series {
             x,
             y,
             stroke: Stroke::Dashed,
+            colour: None,
+        }
+    }
+
+    /// The series drawn in palette entry `colour`, to pair it with another.
+    pub fn coloured(mut self, colour: usize) -> Self {
+        self.colour = Some(colour);
+        self
+    }
+
+    /// A stacked series: `y` is the running total up to and including this one.
+    pub fn stacked(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        Series {
+            label: label.into(),
+            x,
+            y,
+            stroke: Stroke::Stacked,
+            colour: None,
         }
     }
 
@@ -76,6 +102,7 @@ impl Series {
             x,
             y,
             stroke: Stroke::Points,
+            colour: None,
         }
     }
 }
@@ -147,6 +174,7 @@ fn receptance_panels(
                 x: frequencies.to_vec(),
                 y: c.values.iter().map(|&h| value(h)).collect(),
                 stroke: c.stroke,
+                colour: None,
             })
             .collect(),
     };
@@ -276,7 +304,9 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) 
     if panel.log_x {
         let x_format = |v: &f64| format_log_tick(*v);
         let axes = Axes {
-            x: (x_low..x_high).log_scale(),
+            x: (x_low..x_high)
+                .log_scale()
+                .with_key_points(log_key_points(x_low, x_high)),
             y: y_low..y_high,
             x_format: &x_format,
             y_format: &y_format,
@@ -330,6 +360,8 @@ where
     X::CoordDescType: ValueFormatter<f64>,
 {
     let title_size = caption_size(&panel.title, area.dim_in_pixel().0)?;
+    // Stacked areas start from zero (shares, powers), or from the bottom if it lies above.
+    let axes_bottom = 0f64.clamp(axes.y.start, axes.y.end);
     let mut chart = ChartBuilder::on(area)
         .caption(&panel.title, ("sans-serif", title_size))
         .margin(12)
@@ -354,9 +386,21 @@ where
         .draw()
         .map_err(plot_error)?;
     let plotting = chart.plotting_area();
+    let mut below: Option<Vec<(f64, f64)>> = None;
     for (i, series) in panel.series.iter().enumerate() {
         let points = finite_points(panel, series);
-        let look = Look::of(i, series.stroke, points.len());
+        let look = Look::of(series.colour.unwrap_or(i), series.stroke, points.len());
+        if series.stroke == Stroke::Stacked {
+            let floor = below
+                .take()
+                .unwrap_or_else(|| points.iter().map(|&(x, _)| (x, axes_bottom)).collect());
+            let mut outline = points.clone();
+            outline.extend(floor.iter().rev());
+            plotting
+                .draw(&Polygon::new(outline, look.fill()))
+                .map_err(plot_error)?;
+            below = Some(points.clone());
+        }
         if let Some(marker) = look.marker {
             for &p in &points {
                 draw_marker(plotting, p, marker, look.style())?;

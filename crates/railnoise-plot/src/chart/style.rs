@@ -52,6 +52,8 @@ pub(super) struct Look {
     /// `None` for markers alone.
     pub(super) dashes: Option<&'static [u32]>,
     pub(super) marker: Option<Marker>,
+    /// Whether the series fills the area below it ([`Stroke::Stacked`]).
+    pub(super) filled: bool,
 }
 
 impl Look {
@@ -67,18 +69,32 @@ impl Look {
                 color,
                 dashes: Some(SOLID_CYCLE[pass % SOLID_CYCLE.len()]),
                 marker: few,
+                filled: false,
             },
             Stroke::Dashed => Look {
                 color,
                 dashes: Some(DASHED_CYCLE[pass % DASHED_CYCLE.len()]),
                 marker: few,
+                filled: false,
             },
             Stroke::Points => Look {
                 color,
                 dashes: None,
                 marker: Some(shape),
+                filled: false,
+            },
+            Stroke::Stacked => Look {
+                color,
+                dashes: Some(&[]),
+                marker: None,
+                filled: true,
             },
         }
+    }
+
+    /// The fill of a stacked series' area: its colour, light enough for the lines to show.
+    pub(super) fn fill(&self) -> ShapeStyle {
+        ShapeStyle::from(&self.color.mix(0.35)).filled()
     }
 
     pub(super) fn style(&self) -> ShapeStyle {

@@ -254,3 +254,20 @@ fn dashes_run_on_across_vertices() {
     assert_eq!(starts, [0, 6, 12, 18]);
     assert_eq!(pieces[0].last(), Some(&(4, 0)));
 }
+
+#[test]
+fn a_short_log_axis_gets_labels_inside_its_decade() {
+    assert_eq!(
+        log_key_points(30.0, 200.0),
+        vec![30.0, 50.0, 70.0, 100.0, 200.0]
+    );
+    assert_eq!(
+        log_key_points(50.0, 10_000.0),
+        vec![50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 5000.0, 10_000.0]
+    );
+    assert_eq!(
+        log_key_points(1.0, 10_000.0),
+        vec![1.0, 10.0, 100.0, 1000.0, 10_000.0]
+    );
+    assert!(log_key_points(0.0, 10.0).is_empty());
+}

@@ -64,3 +64,26 @@ pub fn format_log_tick(value: f64) -> String {
         text
     }
 }
+
+/// The labelled points of a log axis over `low..high`: the decades when it spans more than
+/// 2.5 of them, 1-2-5 in each decade down to 1.2 decades (a spectrum 50 Hz–10 kHz), 1-2-3-5-7
+/// below (speeds 30–200 km/h), so that a short axis is never left with one or two labels.
+pub fn log_key_points(low: f64, high: f64) -> Vec<f64> {
+    if !(low > 0.0 && high > low && low.is_finite() && high.is_finite()) {
+        return Vec::new();
+    }
+    let span = (high / low).log10();
+    let mantissas: &[f64] = if span > 2.5 {
+        &[1.0]
+    } else if span > 1.2 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0, 2.0, 3.0, 5.0, 7.0]
+    };
+    let first = low.log10().floor() as i32;
+    let last = high.log10().ceil() as i32;
+    (first..=last)
+        .flat_map(|e| mantissas.iter().map(move |m| m * 10f64.powi(e)))
+        .filter(|v| *v >= low * (1.0 - 1e-9) && *v <= high * (1.0 + 1e-9))
+        .collect()
+}

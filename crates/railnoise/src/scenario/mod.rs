@@ -228,6 +228,11 @@ impl Scenario {
             .map_err(|e| e.within("[contact]"))?;
         if let Some(track) = &self.track {
             track.check(&mut checker).map_err(|e| e.within("[track]"))?;
+            if let Some(lateral) = track.lateral() {
+                lateral
+                    .check(&mut checker)
+                    .map_err(|e| e.within("[track.lateral]"))?;
+            }
         }
         self.modal_wheel
             .check(&mut checker)

@@ -308,16 +308,12 @@ impl TrackSpec {
         self.lateral().cloned().unwrap_or_default().contact_point()
     }
 
-    /// Checks every physical key against its range.
+    /// Checks every physical key against its range (`[track.lateral]` is checked on its own,
+    /// [`LateralTrackSpec::check`]).
     ///
     /// # Errors
     /// The first value outside its domain or, unless allowed, its plausible range.
     pub fn check(&self, checker: &mut Checker) -> Result<()> {
-        if let Some(lateral) = self.lateral() {
-            lateral
-                .check(checker)
-                .map_err(|e| e.within("[track.lateral]"))?;
-        }
         match self {
             TrackSpec::WuThompson2002 { .. } => return Ok(()),
             TrackSpec::Rational {

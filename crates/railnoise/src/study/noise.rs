@@ -15,7 +15,9 @@
 
 use serde::Serialize;
 
-use crate::contact::{lateral_contact_stiffness, ContactGeometry, ContactPatch, HertzContact};
+use crate::contact::{
+    lateral_contact_stiffness, ContactFilter, ContactGeometry, ContactPatch, HertzContact,
+};
 use crate::error::{Error, Result};
 use crate::noise::{BandPower, BandResponse, NoiseModel, SoundPowerLevels};
 use crate::radiation::{Medium, RailRadiationRow, Section, SleeperRadiationRow};
@@ -283,6 +285,9 @@ pub struct NoiseOutcome {
     pub load_kn: f64,
     /// For a defect: its run; `None` for a rolling roughness.
     pub defect: Option<DefectRun>,
+    /// What excited the model, in words: the rolling roughness with its contact filter, or a
+    /// defect's equivalent roughness or x₀ (never filtered: eq. 10 holds the contact).
+    pub input: String,
     /// Per band.
     pub bands: Vec<NoiseBand>,
     /// A-weighted levels [dB(A) re 1 pW].
@@ -290,6 +295,11 @@ pub struct NoiseOutcome {
 }
 
 impl NoiseOutcome {
+    /// What excited the model ([`NoiseOutcome::input`]).
+    pub fn input_name(&self) -> &str {
+        &self.input
+    }
+
     /// The sound power per band.
     pub fn powers(&self) -> Vec<BandPower> {
         self.bands.iter().map(|b| b.response.power).collect()
@@ -389,7 +399,7 @@ fn noise_point(
         (NoiseSource::Defect(_), None) => unreachable!("every defect point has its run"),
     };
     let responses = setup.responses(load, &filtered)?;
-    Ok(outcome(
+    let mut outcome = outcome(
         setup,
         source.label(),
         speed_kmh,
@@ -398,7 +408,18 @@ fn noise_point(
         &raw,
         &filtered,
         responses,
-    ))
+    );
+    outcome.input = match defect.map(|d| d.input) {
+        None => format!(
+            "roughness with the {} contact filter",
+            filter_name(setup.filter.filter())
+        ),
+        Some(DefectInput::EquivalentRoughness) => {
+            "equivalent roughness (eq. 10), no contact filter".to_string()
+        }
+        Some(DefectInput::X0) => "x0 input, no contact filter".to_string(),
+    };
+    Ok(outcome)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -434,8 +455,18 @@ fn outcome(
         speed_kmh,
         load_kn,
         defect,
+        input: String::new(),
         levels: SoundPowerLevels::a_weighted(&setup.bands, &powers),
         bands,
+    }
+}
+
+/// A contact filter as outputs name it.
+pub fn filter_name(filter: ContactFilter) -> &'static str {
+    match filter {
+        ContactFilter::Cnossos => "CNOSSOS-EU A3 (scaled by k a)",
+        ContactFilter::Analytic => "analytic [2 J1(ka)/(ka)]^2",
+        _ => "no",
     }
 }
 

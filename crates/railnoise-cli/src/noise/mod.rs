@@ -1,0 +1,296 @@
+//! `railnoise noise` and `railnoise noise-sweep`: sound power of one wheel and its track from
+//! each source of a scenario (its rolling roughness and its defects), section 6.2.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Result;
+use indicatif::{ProgressBar, ProgressStyle};
+use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG20_SCENARIO};
+use railnoise::study::{
+    filter_name, noise_sources, noise_sweep, noise_sweep_steps, radiation_bands, sensitivity,
+    NoiseComponentRow, NoiseOutcome, NoiseRow, NoiseSetup, NoiseSource, SensitivityRow,
+};
+use serde_json::json;
+
+use crate::load::{located, read_named};
+use crate::output::Outputs;
+use crate::say;
+use crate::wheel_radiation::{table, wheel_of, TableSource};
+
+mod sweep;
+pub use sweep::noise_sweep_command;
+
+/// A scenario ready for the noise stage: its sources and the prepared model.
+struct Prepared {
+    source: String,
+    scenario: Scenario,
+    sources: Vec<NoiseSource>,
+    setup: NoiseSetup,
+    /// Where the wheel's radiation came from.
+    table_source: TableSource,
+}
+
+/// Reads the scenario (or `default`, named `default_name`), builds its sources and the noise
+/// model: the wheel's modes, its radiation (file, the shipped preset table, or computed), the
+/// rail and sleeper radiation.
+fn prepare(scenario: Option<&Path>, default: &str, default_name: &str) -> Result<Prepared> {
+    let (source, text, directory) = match scenario {
+        Some(path) => (
+            path.display().to_string(),
+            crate::load::read_scenario(path)?,
+            path.parent().map(Path::to_path_buf).unwrap_or_default(),
+        ),
+        None => (
+            default_name.to_string(),
+            default.to_string(),
+            PathBuf::new(),
+        ),
+    };
+    let scenario = located(&source, Scenario::from_toml(&text))?;
+    crate::load::warn(&located(&source, scenario.check())?);
+    let read_file = |name: &str| read_named(&directory, "file", name);
+    let sources = located(&source, noise_sources(&scenario, &read_file))?;
+    let warnings: Vec<String> = sources
+        .iter()
+        .filter_map(|s| match s {
+            NoiseSource::Defect(case) => Some(case.warnings.clone()),
+            NoiseSource::Roughness(_) => None,
+        })
+        .flatten()
+        .collect();
+    crate::load::warn(&warnings);
+    let radius = scenario.wheel_radius_or_default();
+    let wheel = wheel_of(&scenario.modal_wheel, radius, &directory, &source)?;
+    let settings = located(&source, scenario.radiation.settings())?;
+    let bands = radiation_bands();
+    let (table, table_source) = table(
+        &wheel,
+        &settings,
+        &bands,
+        scenario.radiation.radiation_file.as_deref(),
+        (&directory, &source),
+        true,
+    )?;
+    let (outline, _) = crate::radiation::rail_outline(&scenario.radiation, &directory, &source)?;
+    let setup = located(
+        &source,
+        NoiseSetup::new(&scenario, wheel, &table, &outline, &bands),
+    )?;
+    Ok(Prepared {
+        source,
+        scenario,
+        sources,
+        setup,
+        table_source,
+    })
+}
+
+/// A progress bar over `total` steps named `what`.
+fn progress_bar(total: usize, what: &str) -> ProgressBar {
+    ProgressBar::new(total as u64).with_style(
+        ProgressStyle::with_template(&format!(
+            "{{bar:40}} {{pos}}/{{len}} {what}, {{elapsed}} elapsed, {{eta}} to go"
+        ))
+        .expect("the progress template is valid"),
+    )
+}
+
+/// Runs `railnoise noise`: every source at the speeds (default the scenario's) and its load.
+pub fn noise_command(
+    scenario: Option<&Path>,
+    speeds_kmh: Option<&str>,
+    input: Option<DefectInput>,
+    out: &Path,
+) -> Result<()> {
+    let prepared = prepare(
+        scenario,
+        NOISE_FIG20_SCENARIO,
+        "the built-in Fig. 20 case (new 2 mm flat and tread-braked roughness, 100 kN, 80 km/h)",
+    )?;
+    let speeds = match speeds_kmh {
+        Some(text) => crate::grid::parse_grid(text, "--speeds-kmh")?,
+        None => vec![located(
+            &prepared.source,
+            prepared
+                .scenario
+                .speed_kmh
+                .ok_or_else(|| railnoise::Error::MissingKey {
+                    table: "(top level; or give --speeds-kmh)".to_string(),
+                    key: "speed_kmh".to_string(),
+                }),
+        )?],
+    };
+    let load = located(&prepared.source, prepared.scenario.vehicle())?.static_load_kn;
+    let input = input.unwrap_or(prepared.scenario.noise.input.unwrap_or_default());
+    let steps = noise_sweep_steps(&prepared.sources, speeds.len(), 1);
+    let progress = progress_bar(steps, "runs and spectra");
+    let outcomes = located(
+        &prepared.source,
+        noise_sweep(
+            &prepared.setup,
+            &prepared.sources,
+            &speeds,
+            &[load],
+            input,
+            &|| progress.inc(1),
+        ),
+    )?;
+    progress.finish_and_clear();
+    // The sensitivity at the first speed of each source.
+    let firsts: Vec<&NoiseOutcome> = outcomes.iter().step_by(speeds.len()).collect();
+    let mut sensitivity_rows = Vec::new();
+    for outcome in &firsts {
+        sensitivity_rows.extend(located(
+            &prepared.source,
+            sensitivity(&prepared.setup, outcome),
+        )?);
+    }
+    let mut outputs = Outputs::default();
+    outputs.add("noise.csv", noise_csv(&outcomes)?);
+    outputs.add("noise_components.csv", components_csv(&outcomes)?);
+    outputs.add("noise_sensitivity.csv", sensitivity_csv(&sensitivity_rows)?);
+    outputs.add(
+        "noise_summary.json",
+        serde_json::to_string_pretty(&summary(&prepared, &outcomes)?)? + "\n",
+    );
+    outputs.add_figure(
+        "noise_spectra",
+        railnoise_plot::noise_spectra_plot(&outcomes)?,
+    );
+    outputs.add_figure(
+        "noise_components",
+        railnoise_plot::noise_components_plot(&firsts)?,
+    );
+    let written = outputs.write(out)?;
+    say(format!(
+        "{}: {} sources at {} km/h, {} kN (wheel radiation {})",
+        prepared.source,
+        prepared.sources.len(),
+        list(&speeds),
+        load,
+        prepared.table_source.describe()
+    ));
+    for o in &outcomes {
+        say(format!(
+            "  {} at {} km/h: L_WA {:.1} dB(A) (wheel {:.1}, rail {:.1}, sleepers {:.1}); {}",
+            o.source,
+            o.speed_kmh,
+            o.levels.total,
+            o.levels.wheel,
+            o.levels.rail,
+            o.levels.sleeper,
+            o.input
+        ));
+    }
+    for path in written {
+        say(format!("wrote {}", path.display()));
+    }
+    Ok(())
+}
+
+/// "30, 50, 80".
+fn list(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(f64::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn noise_csv(outcomes: &[NoiseOutcome]) -> Result<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(NoiseRow::COLUMNS)?;
+    for outcome in outcomes {
+        for band in &outcome.bands {
+            writer.write_record(NoiseRow::cells(outcome, band))?;
+        }
+    }
+    Ok(writer.into_inner()?)
+}
+
+fn components_csv(outcomes: &[NoiseOutcome]) -> Result<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(NoiseComponentRow::COLUMNS)?;
+    for outcome in outcomes {
+        for band in &outcome.bands {
+            writer.write_record(NoiseComponentRow::cells(outcome, band))?;
+        }
+    }
+    Ok(writer.into_inner()?)
+}
+
+fn sensitivity_csv(rows: &[SensitivityRow]) -> Result<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(SensitivityRow::COLUMNS)?;
+    for row in rows {
+        writer.write_record(row.cells())?;
+    }
+    Ok(writer.into_inner()?)
+}
+
+/// `noise_summary.json`: each outcome's A-weighted levels, and the inputs the model used.
+fn summary(prepared: &Prepared, outcomes: &[NoiseOutcome]) -> Result<serde_json::Value> {
+    let setup = &prepared.setup;
+    let loads: Vec<f64> = {
+        let mut loads: Vec<f64> = outcomes.iter().map(|o| o.load_kn).collect();
+        loads.dedup();
+        loads
+    };
+    let stiffness: Vec<serde_json::Value> = loads
+        .iter()
+        .map(|&load| {
+            let [vertical, lateral] = setup.contact_stiffness(load * 1e3)?;
+            Ok(json!({
+                "load_kn": load,
+                "vertical_mn_per_m": vertical / 1e6,
+                "lateral_mn_per_m": lateral / 1e6,
+            }))
+        })
+        .collect::<railnoise::Result<_>>()?;
+    let track = &setup.track;
+    Ok(json!({
+        "scenario": prepared.source,
+        "sources": outcomes.iter().map(|o| json!({
+            "source": o.source,
+            "speed_kmh": o.speed_kmh,
+            "load_kn": o.load_kn,
+            "input": o.input,
+            "lwa_db": o.levels,
+            "defect": o.defect,
+        })).collect::<Vec<_>>(),
+        "inputs": {
+            "bands_hz": setup.bands.iter().map(|b| b.nominal).collect::<Vec<_>>(),
+            "wheel": {
+                "modes": setup.wheel.modes.len(),
+                "frequency_limit_hz": setup.wheel.frequency_limit,
+                "radiation": prepared.table_source.describe(),
+            },
+            "track": {
+                "vertical": "Timoshenko rail on pad-sleeper-ballast (Table 1 unless the scenario's [track] is physical)",
+                "pad_stiffness_mn_per_m2": track.vertical.pad_stiffness / 1e6,
+                "ballast_stiffness_mn_per_m2": track.vertical.ballast_stiffness / 1e6,
+                "lateral_pad_stiffness_mn_per_m2": track.lateral.lateral_pad_stiffness / 1e6,
+                "lateral_ballast_stiffness_mn_per_m2": track.lateral.lateral_ballast_stiffness / 1e6,
+                "rotational_pad_stiffness_kn": track.lateral.rotational_pad_stiffness / 1e3,
+            },
+            "contact_point": {
+                "lateral_offset_mm": setup.contact_point.lateral_offset * 1e3,
+                "height_above_shear_centre_mm": setup.contact_point.height_above_shear_centre * 1e3,
+            },
+            "contact_stiffness": stiffness,
+            "contact_filter": {
+                "roughness": filter_name(setup.filter.filter()),
+                "load_kn": setup.filter.load_kn,
+                "defects": "none: the equivalent roughness (eq. 10) already holds the contact",
+            },
+            "rail_perimeter_m": setup.rail_perimeter,
+            "sleeper_area_per_length_m2_per_m": setup.sleeper_area_per_length,
+            "air": {
+                "density_kg_per_m3": setup.medium.density,
+                "sound_speed_m_per_s": setup.medium.sound_speed,
+            },
+            "band_tolerance": setup.tolerance,
+        },
+        "conventions": "sound power of one wheel and its track (one rail), dB re 1 pW; L_WA A-weighted per band at its exact centre (IEC 61672-1) and summed over 50 Hz-10 kHz",
+    }))
+}
