@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG20_SCENARIO};
 use railnoise::study::{
     filter_name, noise_sources, noise_sweep, noise_sweep_steps, radiation_bands, sensitivity,
-    NoiseComponentRow, NoiseOutcome, NoiseRow, NoiseSetup, NoiseSource, SensitivityRow,
+    NoiseBand, NoiseComponentRow, NoiseOutcome, NoiseRow, NoiseSetup, NoiseSource, SensitivityRow,
 };
 use serde_json::json;
 
@@ -146,9 +146,24 @@ pub fn noise_command(
         )?);
     }
     let mut outputs = Outputs::default();
-    outputs.add("noise.csv", noise_csv(&outcomes)?);
-    outputs.add("noise_components.csv", components_csv(&outcomes)?);
-    outputs.add("noise_sensitivity.csv", sensitivity_csv(&sensitivity_rows)?);
+    outputs.add(
+        "noise.csv",
+        csv_table(&NoiseRow::COLUMNS, band_rows(&outcomes, NoiseRow::cells))?,
+    );
+    outputs.add(
+        "noise_components.csv",
+        csv_table(
+            &NoiseComponentRow::COLUMNS,
+            band_rows(&outcomes, NoiseComponentRow::cells),
+        )?,
+    );
+    outputs.add(
+        "noise_sensitivity.csv",
+        csv_table(
+            &SensitivityRow::COLUMNS,
+            sensitivity_rows.iter().map(SensitivityRow::cells),
+        )?,
+    );
     outputs.add(
         "noise_summary.json",
         serde_json::to_string_pretty(&summary(&prepared, &outcomes)?)? + "\n",
@@ -197,35 +212,24 @@ fn list(values: &[f64]) -> String {
         .join(", ")
 }
 
-fn noise_csv(outcomes: &[NoiseOutcome]) -> Result<Vec<u8>> {
+/// A CSV table: the header, then the rows.
+fn csv_table(columns: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(NoiseRow::COLUMNS)?;
-    for outcome in outcomes {
-        for band in &outcome.bands {
-            writer.write_record(NoiseRow::cells(outcome, band))?;
-        }
-    }
-    Ok(writer.into_inner()?)
-}
-
-fn components_csv(outcomes: &[NoiseOutcome]) -> Result<Vec<u8>> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(NoiseComponentRow::COLUMNS)?;
-    for outcome in outcomes {
-        for band in &outcome.bands {
-            writer.write_record(NoiseComponentRow::cells(outcome, band))?;
-        }
-    }
-    Ok(writer.into_inner()?)
-}
-
-fn sensitivity_csv(rows: &[SensitivityRow]) -> Result<Vec<u8>> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(SensitivityRow::COLUMNS)?;
+    writer.write_record(columns)?;
     for row in rows {
-        writer.write_record(row.cells())?;
+        writer.write_record(row)?;
     }
     Ok(writer.into_inner()?)
+}
+
+/// One row per band of every outcome.
+fn band_rows<'a>(
+    outcomes: &'a [NoiseOutcome],
+    cells: fn(&NoiseOutcome, &NoiseBand) -> Vec<String>,
+) -> impl Iterator<Item = Vec<String>> + 'a {
+    outcomes
+        .iter()
+        .flat_map(move |o| o.bands.iter().map(move |b| cells(o, b)))
 }
 
 /// `noise_summary.json`: each outcome's A-weighted levels, and the inputs the model used.

@@ -11,7 +11,7 @@ use railnoise::study::{
 use railnoise_plot::{noise_sweep_plot, SpeedCurve};
 use serde::Serialize;
 
-use super::{prepare, progress_bar};
+use super::{csv_table, prepare, progress_bar};
 use crate::grid::parse_grid;
 use crate::load::located;
 use crate::output::Outputs;
@@ -96,7 +96,13 @@ pub fn noise_sweep_command(
     let groups = curves_of(&outcomes);
     let slopes: Vec<SlopeRow> = groups.iter().map(|g| slope_of(g)).collect();
     let mut outputs = Outputs::default();
-    outputs.add("noise_sweep.csv", sweep_csv(&outcomes)?);
+    outputs.add(
+        "noise_sweep.csv",
+        csv_table(
+            &NoiseSweepRow::COLUMNS,
+            outcomes.iter().map(NoiseSweepRow::cells),
+        )?,
+    );
     outputs.add("noise_slopes.csv", slopes_csv(&slopes)?);
     outputs.add_figure("noise_sweep", sweep_figure(&groups, &loads, false)?);
     if with_x0 {
@@ -156,15 +162,6 @@ fn slope_of(group: &[&NoiseOutcome]) -> SlopeRow {
         rail_db_per_decade: slope(|o| o.levels.rail),
         sleeper_db_per_decade: slope(|o| o.levels.sleeper),
     }
-}
-
-fn sweep_csv(outcomes: &[NoiseOutcome]) -> Result<Vec<u8>> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(NoiseSweepRow::COLUMNS)?;
-    for o in outcomes {
-        writer.write_record(NoiseSweepRow::cells(o))?;
-    }
-    Ok(writer.into_inner()?)
 }
 
 fn slopes_csv(rows: &[SlopeRow]) -> Result<Vec<u8>> {
