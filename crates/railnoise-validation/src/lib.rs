@@ -11,6 +11,7 @@ pub mod claim;
 mod impact;
 mod impact_runs;
 pub mod markdown;
+mod noise;
 mod radiation;
 pub mod report;
 mod spectra;

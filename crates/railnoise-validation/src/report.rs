@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context, Result};
 
 use crate::claim::{failures, Claim};
-use crate::{impact, radiation, spectra, track, wheel_modes};
+use crate::{impact, noise, radiation, spectra, track, wheel_modes};
 
 /// The command that regenerates the documents, as the documents and the tests name it.
 pub const REGENERATE: &str = "cargo run --release -p railnoise-validation -- --out docs";
@@ -43,6 +43,7 @@ pub fn generate() -> Result<Report> {
         track::section()?,
         spectra::section()?,
         radiation::section()?,
+        noise::section()?,
     ];
     let claims: Vec<Claim> = sections.iter().flat_map(|s| s.claims.clone()).collect();
     let mut text = preamble(&claims);
