@@ -441,12 +441,16 @@ fn sphere_panel(spheres: &[SphereSolution]) -> Panel {
             ka.iter().map(|&x| sphere_efficiency(degree, x)).collect(),
         ));
     }
+    // Each degree's BEM markers in its closed form's colour.
     for degree in 0..3 {
-        series.push(Series::points(
-            format!("{}, BEM", sigma_n(degree)),
-            spheres.iter().map(|x| x.ka).collect(),
-            spheres.iter().map(|x| x.sigma[degree]).collect(),
-        ));
+        series.push(
+            Series::points(
+                format!("{}, BEM", sigma_n(degree)),
+                spheres.iter().map(|x| x.ka).collect(),
+                spheres.iter().map(|x| x.sigma[degree]).collect(),
+            )
+            .coloured(degree),
+        );
     }
     Panel {
         title: "Sphere, normal velocity Pₙ(cos Θ): radiation efficiency (closed form and BEM)"
