@@ -7,4 +7,6 @@ mod table;
 pub mod wheel;
 
 pub use table::{ModeKey, WheelRadiationRow, WheelRadiationTable, PRESET_RADIATION_JSON};
-pub use wheel::{modal_velocities, wheel_receptance, WheelPower, WheelRadiator};
+pub use wheel::{
+    lumped_wheel_receptance, modal_velocities, wheel_receptance, WheelPower, WheelRadiator,
+};

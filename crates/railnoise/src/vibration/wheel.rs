@@ -25,7 +25,7 @@ use num_complex::Complex64;
 use super::WheelRadiationTable;
 use crate::error::{Error, Result};
 use crate::interaction::Receptance2;
-use crate::wheel::{ContactDirection, ModalWheel};
+use crate::wheel::{ContactDirection, LumpedWheel, ModalWheel};
 
 /// The wheel's receptance matrix at the contact in (vertical, lateral) order [m/N] at angular
 /// frequency `omega` [rad/s]: radial and axial terms of the modes and the axle's rigid body.
@@ -41,6 +41,17 @@ pub fn wheel_receptance(wheel: &ModalWheel, omega: f64) -> Receptance2 {
             wheel.receptance(omega, Axial, Axial),
         ],
     ]
+}
+
+/// A lumped wheel's receptance matrix at the contact in (vertical, lateral) order [m/N] at
+/// `omega` [rad/s], for the coupled solve with the time-domain wheels (Figs. 7, 15): the
+/// chain's vertical receptance, and laterally its masses moving as one rigid body,
+/// −1/(ω² Σm) (a chain has no lateral flexibility); no cross terms. It has no modes, so
+/// nothing of it radiates: with it the noise model gives the track's power only.
+pub fn lumped_wheel_receptance(wheel: &LumpedWheel, omega: f64) -> Receptance2 {
+    let zero = Complex64::new(0.0, 0.0);
+    let lateral = Complex64::new(-1.0 / (omega * omega * wheel.total_mass()), 0.0);
+    [[wheel.receptance(omega), zero], [zero, lateral]]
 }
 
 /// Modal velocities q̇_m [√kg·m/s] of every mode of `wheel` at `omega` [rad/s] for the force
@@ -170,6 +181,32 @@ mod tests {
             surface_nodes: Vec::new(),
             modes: vec![mode(2, 365.0, 0.02, 0.11), mode(0, 3009.0, 0.09, -0.01)],
             axle_mass: 600.0,
+        }
+    }
+
+    #[test]
+    fn a_lumped_wheel_on_the_crown_gives_the_vertical_force_of_eq_9() {
+        use crate::interaction::ContactReceptances;
+        use crate::track::{ContactPoint, CoupledTrack};
+        // On the crown (e = 0) the rail has no vertical/lateral cross terms and the lumped
+        // wheel none either: the 2 × 2 solve is eq. (9) with the chain, to the last digit.
+        let chain = LumpedWheel::two_mass();
+        let track = CoupledTrack::table_1();
+        let (k_v, k_l) = (1.4e9, 1.0e9);
+        for frequency in [63.0, 500.0, 2500.0] {
+            let omega = std::f64::consts::TAU * frequency;
+            let rail = track
+                .waves(frequency)
+                .contact_receptance(&ContactPoint::uic60_crown());
+            let r = ContactReceptances {
+                wheel: lumped_wheel_receptance(&chain, omega),
+                contact: [(1.0 / k_v).into(), (1.0 / k_l).into()],
+                rail,
+            };
+            let force = r.response().unwrap().force;
+            let eq9 = -1.0 / (chain.receptance(omega) + 1.0 / k_v + rail[0][0]);
+            assert_eq!(force[0], eq9, "{frequency} Hz");
+            assert_eq!(force[1], Complex64::new(0.0, 0.0));
         }
     }
 
