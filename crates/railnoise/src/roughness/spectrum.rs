@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::contact::{ContactFilter, ContactPatch};
 use crate::error::{Error, Result};
-use crate::spectrum::{level_db, Band, Reference, OCTAVE_RATIO};
+use crate::spectrum::{level_db, Band, LineSpectrum, Reference, OCTAVE_RATIO};
 use crate::units::{require_positive, Unit, MM};
 
 /// How far a wavelength may lie from the exact centre of the band it names, in bands: a
@@ -273,6 +273,48 @@ impl RoughnessSpectrum {
             .into_iter()
             .map(|square| level_db(square, Reference::Displacement))
             .collect())
+    }
+}
+
+impl RoughnessSpectrum {
+    /// The wavelength bands `longest` ≥ j ≥ `shortest` (band numbers, 30 and −1 for the
+    /// CNOSSOS-EU grid 1000 … 0.8 mm) of a periodic signal's line spectrum at speed V [m/s]:
+    /// line m at f_m = m f₁ lies at λ = V/f_m, and band j holds the mean square of the lines
+    /// whose spatial frequency f_m/V falls in its range (lower edge included), like the
+    /// frequency bands of [`LineSpectrum::band_levels`]. A band reaching beyond what the
+    /// spectrum resolves (f above its `upper_limit`) is −∞ (no roughness known there; at this
+    /// speed such wavelengths lie above every frequency band the spectrum was made for).
+    ///
+    /// # Errors
+    /// A non-positive speed; `longest` below `shortest`.
+    pub fn of_lines(lines: &LineSpectrum, speed: f64, longest: i32, shortest: i32) -> Result<Self> {
+        require_positive("speed", speed, Unit::M_PER_S)?;
+        if longest < shortest {
+            return Err(Error::Inconsistent {
+                message: format!(
+                    "wavelength bands from {longest} down to {shortest}: the longest must come first"
+                ),
+            });
+        }
+        let bands: Vec<i32> = (shortest..=longest).rev().collect();
+        let levels_db = bands
+            .iter()
+            .map(|&j| {
+                let (lowest, highest) = spatial_frequency_edges(j);
+                if highest * speed > lines.upper_limit {
+                    return f64::NEG_INFINITY;
+                }
+                let square: f64 = (1..lines.lines.len())
+                    .filter(|&m| {
+                        let spatial = lines.frequency(m) / speed;
+                        spatial >= lowest && spatial < highest
+                    })
+                    .map(|m| lines.lines[m].norm_sqr())
+                    .sum();
+                level_db(square, Reference::Displacement)
+            })
+            .collect();
+        Ok(RoughnessSpectrum { bands, levels_db })
     }
 }
 
