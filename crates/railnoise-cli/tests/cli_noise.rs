@@ -174,3 +174,33 @@ fn a_measured_roughness_file_replaces_the_table() {
     let noise = rows(&dir.path().join("out/noise.csv"));
     assert_eq!(noise[1][0], "roughness (measured rail)");
 }
+
+#[test]
+fn several_roughness_sources_run_side_by_side_with_distinct_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(scenarios().join("noise-fig20.toml")).unwrap();
+    let two = base.replace(
+        "[roughness]\nwheel = \"cast-iron-tread\"\nrail = \"en-iso-3095\"\n",
+        "[[roughness]]\nname = \"roughness, cast iron\"\nwheel = \"cast-iron-tread\"\n\n\
+         [[roughness]]\nname = \"roughness, disc brakes\"\nwheel = \"disc-brake\"\n",
+    );
+    assert_ne!(two, base);
+    std::fs::write(dir.path().join("two.toml"), &two).unwrap();
+    ok(&["noise", "two.toml"], dir.path());
+    let sweep = rows(&dir.path().join("out/noise.csv"));
+    assert_eq!(sweep.len(), 1 + 3 * 24);
+    assert_eq!(sweep[1][0], "roughness, cast iron");
+    assert_eq!(sweep[25][0], "roughness, disc brakes");
+    refused_by(
+        "noise",
+        &two.replace("roughness, disc brakes", "roughness, cast iron"),
+        &[],
+        &["[[roughness]] 1 and 2", "name"],
+    );
+    refused_by(
+        "noise",
+        &two.replace("wheel = \"disc-brake\"", "wheel = \"disc-brake\"\nspeed = 3"),
+        &[],
+        &["unknown field `speed`"],
+    );
+}

@@ -102,7 +102,8 @@ impl Runs {
         let source = NoiseSource::Roughness(
             scenario
                 .roughness
-                .roughness(&|_| Err("no files".to_string()))?,
+                .sources(&|_| Err("no files".to_string()))?
+                .remove(0),
         );
         Ok(noise_sweep(
             &setup,

@@ -26,8 +26,8 @@ pub use modal_wheel::{
     DEFAULT_ELEMENT_SIZE_MM, DEFAULT_MAX_ELEMENTS,
 };
 pub use noise::{
-    ContactFilterSpec, DefectInput, NoiseSpec, RailRoughnessName, RollingRoughness, RoughnessSpec,
-    WheelRoughnessName, DEFAULT_BAND_TOLERANCE,
+    ContactFilterSpec, DefectInput, NoiseSpec, RailRoughnessName, RollingRoughness, RoughnessList,
+    RoughnessSpec, WheelRoughnessName, DEFAULT_BAND_TOLERANCE,
 };
 pub use radiation::{
     RadiationSpec, DEFAULT_ELEMENTS_PER_WAVELENGTH, DEFAULT_GROUND_DISTANCE_M, DEFAULT_SLEEPER_M,
@@ -104,9 +104,9 @@ pub struct Scenario {
     /// The air and the track's radiators.
     #[serde(default, skip_serializing_if = "is_default")]
     pub radiation: RadiationSpec,
-    /// The rolling-noise roughness.
+    /// The rolling-noise roughness: `[roughness]`, or several `[[roughness]]`.
     #[serde(default, skip_serializing_if = "is_default")]
-    pub roughness: RoughnessSpec,
+    pub roughness: RoughnessList,
     /// The contact filter of the rolling-noise roughness.
     #[serde(default, skip_serializing_if = "is_default")]
     pub contact_filter: ContactFilterSpec,

@@ -64,6 +64,85 @@ pub struct RoughnessSpec {
     pub rail_file: Option<String>,
 }
 
+/// The rolling-noise sources of a scenario: one `[roughness]` table, or several as
+/// `[[roughness]]` (to compare brake types or tracks side by side), each with its own `name`.
+/// Without either, one source of the defaults (cast-iron tread on EN ISO 3095 rail).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RoughnessList(pub Vec<RoughnessSpec>);
+
+impl RoughnessList {
+    /// The sources' roughness, read through `read_file` for the files.
+    ///
+    /// # Errors
+    /// As [`RoughnessSpec::roughness`], with the table's place among several; two sources
+    /// with the same label.
+    pub fn sources(&self, read_file: ReadFile) -> Result<Vec<RollingRoughness>> {
+        if self.0.is_empty() {
+            return Ok(vec![RoughnessSpec::default().roughness(read_file)?]);
+        }
+        let several = self.0.len() > 1;
+        let sources = self
+            .0
+            .iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                spec.roughness(read_file).map_err(|e| {
+                    if several {
+                        e.within(format!("[[roughness]] {}", i + 1))
+                    } else {
+                        e
+                    }
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        for (i, source) in sources.iter().enumerate() {
+            if let Some(j) = sources[..i].iter().position(|s| s.label == source.label) {
+                return Err(Error::Inconsistent {
+                    message: format!(
+                        "[[roughness]] {} and {} are both labelled \"{}\"; give each a `name`",
+                        j + 1,
+                        i + 1,
+                        source.label
+                    ),
+                });
+            }
+        }
+        Ok(sources)
+    }
+}
+
+impl Serialize for RoughnessList {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        match self.0.as_slice() {
+            [one] => one.serialize(serializer),
+            many => many.serialize(serializer),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for RoughnessList {
+    fn deserialize<D: serde::Deserializer<'de>>(
+        deserializer: D,
+    ) -> std::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        // A table is one source, an array of tables several.
+        match toml::Value::deserialize(deserializer)? {
+            toml::Value::Array(tables) => tables
+                .into_iter()
+                .map(|t| t.try_into().map_err(D::Error::custom))
+                .collect::<std::result::Result<Vec<_>, _>>()
+                .map(RoughnessList),
+            table => table
+                .try_into()
+                .map(|one| RoughnessList(vec![one]))
+                .map_err(D::Error::custom),
+        }
+    }
+}
+
 /// The roughness of a rolling-noise source, ready to map onto frequency bands.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RollingRoughness {

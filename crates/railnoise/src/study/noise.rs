@@ -209,7 +209,7 @@ impl NoiseSource {
     }
 }
 
-/// The sources of `scenario`: its `[roughness]` first (unless `[noise] include_roughness =
+/// The sources of `scenario`: its `[roughness]` (or each `[[roughness]]`) first (unless `[noise] include_roughness =
 /// false`), then each `[[defect]]` (unless `include_defects = false`).
 ///
 /// # Errors
@@ -220,9 +220,13 @@ pub fn noise_sources(
 ) -> Result<Vec<NoiseSource>> {
     let mut sources = Vec::new();
     if scenario.noise.include_roughness.unwrap_or(true) {
-        sources.push(NoiseSource::Roughness(
-            scenario.roughness.roughness(read_file)?,
-        ));
+        sources.extend(
+            scenario
+                .roughness
+                .sources(read_file)?
+                .into_iter()
+                .map(NoiseSource::Roughness),
+        );
     }
     if scenario.noise.include_defects.unwrap_or(true) && !scenario.defect.is_empty() {
         sources.extend(
