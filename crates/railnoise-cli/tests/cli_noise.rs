@@ -199,7 +199,10 @@ fn several_roughness_sources_run_side_by_side_with_distinct_names() {
     );
     refused_by(
         "noise",
-        &two.replace("wheel = \"disc-brake\"", "wheel = \"disc-brake\"\nspeed = 3"),
+        &two.replace(
+            "wheel = \"disc-brake\"",
+            "wheel = \"disc-brake\"\nspeed = 3",
+        ),
         &[],
         &["unknown field `speed`"],
     );

@@ -402,3 +402,21 @@ fn overlapping_defects_carry_their_positions() {
         "{err}"
     );
 }
+
+#[test]
+fn several_roughness_tables_round_trip() {
+    let text = "[[roughness]]\nname = \"a\"\nwheel = \"composite\"\n\n\
+                [[roughness]]\nname = \"b\"\nrail = \"average-network\"\n";
+    let scenario = Scenario::from_toml(text).unwrap();
+    assert_eq!(scenario.roughness.0.len(), 2);
+    let written = toml::to_string(&scenario).unwrap();
+    assert_eq!(
+        Scenario::from_toml(&written).unwrap(),
+        scenario,
+        "{written}"
+    );
+    let one = Scenario::from_toml("[roughness]\nwheel = \"disc-brake\"\n").unwrap();
+    let written = toml::to_string(&one).unwrap();
+    assert!(written.contains("[roughness]"), "{written}");
+    assert_eq!(Scenario::from_toml(&written).unwrap(), one);
+}
