@@ -113,6 +113,24 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
+    /// A field of a CNOSSOS-EU test-case table (CSV) cannot be used
+    /// ([`crate::cnossos::cases::parse_cases`]).
+    #[error(
+        "{source_name}, {}, column {column}: {message}",
+        if *row == 0 { format!("header (line {line})") } else { format!("row {row} (line {line})") }
+    )]
+    CaseField {
+        /// Where the table came from (a file name).
+        source_name: String,
+        /// One-based data row, the header not counted (0 for the header itself).
+        row: usize,
+        /// One-based line in the file.
+        line: usize,
+        /// The column, as named in the header (empty when the whole row is at fault).
+        column: String,
+        /// What is wrong with the field.
+        message: String,
+    },
     /// The requested integration step would make the explicit integrator unstable.
     #[error(
         "time step {dt_us:.4} µs exceeds the RK4 stability limit {limit_us:.4} µs of this \

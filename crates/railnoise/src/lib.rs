@@ -16,7 +16,9 @@
 //! 8. [`hybrid`]: the hybrid method checked against direct integration (section 5.3);
 //! 9. [`radiation`]: radiation efficiencies of the rail, sleeper and wheel by boundary elements;
 //! 10. [`vibration`]: the bodies' responses to the contact force and their sound power (the
-//!     finite-element wheel so far).
+//!     finite-element wheel so far);
+//! 11. [`cnossos`]: the railway emission of CNOSSOS-EU (Directive 2002/49/EC Annex II 2.3), the
+//!     method of European noise maps, beside the physical model.
 //!
 //! [`study`] is the pipeline every front end calls (a case → response → spectra → levels, sweeps
 //! over speeds and loads, the hybrid check); [`paper`] holds the paper's cases; [`scenario`]
@@ -48,6 +50,7 @@
 //! # Ok::<(), railnoise::Error>(())
 //! ```
 
+pub mod cnossos;
 pub mod contact;
 mod error;
 pub mod geometry;
