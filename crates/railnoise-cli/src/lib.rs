@@ -18,6 +18,7 @@
 //!   not converge), [`railnoise::Error::Diverged`] (the integration produced a non-finite value
 //!   after validation accepted the model), and any error not known to be the user's.
 
+mod cnossos;
 mod grid;
 mod hybrid_check;
 mod load;
@@ -195,6 +196,16 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+    /// CNOSSOS-EU railway emission of test cases in the format of the Commission's workbook
+    /// (2015 coefficients; docs/cnossos.md), one case a CSV row.
+    Cnossos {
+        /// Case table (CSV): the workbook's input columns, its result columns optional.
+        #[arg(long)]
+        cases: PathBuf,
+        /// Directory for cnossos_cases.csv.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
     /// Print a commented scenario to start from: `railnoise template run > my.toml`.
     ///
     /// It runs as printed; every optional key is there, commented out at its default.
@@ -293,6 +304,7 @@ fn is_internal(error: &railnoise::Error) -> bool {
         | E::Overlap { .. }
         | E::Inconsistent { .. }
         | E::Profile { .. }
+        | E::CaseField { .. }
         | E::TimeStepTooLarge { .. }
         // Settings of the scenario: more revolutions, a looser tolerance, a longer record, a
         // different fit order or band, a finer step.
@@ -396,6 +408,7 @@ fn execute(command: Command) -> anyhow::Result<()> {
             input.map(NoiseInput::library),
             &out,
         ),
+        Command::Cnossos { cases, out } => cnossos::cnossos(&cases, &out),
         Command::Template { which } => {
             template::template(which);
             Ok(())
