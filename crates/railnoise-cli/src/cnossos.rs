@@ -5,7 +5,7 @@ use std::io::Read;
 use std::path::Path;
 
 use anyhow::Result;
-use railnoise::cnossos::cases::{run_cases, Case, CaseLevels, INPUT_COLUMNS, RESULT_COLUMNS};
+use railnoise::cnossos::cases::{run_cases, CaseOutcome, INPUT_COLUMNS, RESULT_COLUMNS};
 
 use crate::output::Outputs;
 use crate::{say, InputError};
@@ -39,16 +39,17 @@ pub fn cnossos(cases: &Path, out: &Path) -> Result<()> {
 
 /// The output table: each case's input fields as read, then its octave levels and total
 /// [dB re 1 pW/m] to two decimals, as the workbook prints them.
-pub fn cases_csv(results: &[(Case, CaseLevels)]) -> Result<Vec<u8>> {
+pub fn cases_csv(results: &[CaseOutcome]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(INPUT_COLUMNS.iter().chain(&RESULT_COLUMNS))?;
-    for (case, levels) in results {
-        let numbers = levels
+    for outcome in results {
+        let numbers = outcome
+            .levels
             .octaves
             .iter()
-            .chain([&levels.total])
+            .chain([&outcome.levels.total])
             .map(|level| format!("{level:.2}"));
-        writer.write_record(case.inputs.iter().cloned().chain(numbers))?;
+        writer.write_record(outcome.inputs.iter().cloned().chain(numbers))?;
     }
     Ok(writer.into_inner()?)
 }

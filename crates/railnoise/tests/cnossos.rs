@@ -57,7 +57,8 @@ fn every_workbook_case_is_reproduced_to_its_printed_decimals() {
     assert_eq!(results.len(), 40);
     let first = header.len() - RESULT_COLUMNS.len();
     let mut worst = (0.0f64, String::new());
-    for ((case, levels), row) in results.iter().zip(&rows) {
+    for (outcome, row) in results.iter().zip(&rows) {
+        let levels = &outcome.levels;
         let expected: Vec<f64> = row[first..].iter().map(|f| f.parse().unwrap()).collect();
         let computed: Vec<f64> = levels
             .octaves
@@ -68,15 +69,15 @@ fn every_workbook_case_is_reproduced_to_its_printed_decimals() {
         for ((e, c), name) in expected.iter().zip(&computed).zip(RESULT_COLUMNS) {
             let deviation = (c - e).abs();
             if deviation > worst.0 {
-                worst = (deviation, format!("case {} {name}", case.inputs[0]));
+                worst = (deviation, format!("case {} {name}", outcome.inputs[0]));
             }
             // The workbook prints two decimals: its own rounding is ±0.005 dB, and 0.01 dB
             // leaves the same again for the rounding of the catalogue's two-decimal tables.
             assert!(
                 deviation <= 0.01,
                 "case {} ({:?}) {name}: {c:.4} vs the workbook's {e}",
-                case.inputs[0],
-                case.height
+                outcome.inputs[0],
+                outcome.height
             );
         }
     }
@@ -93,8 +94,8 @@ fn the_result_columns_may_be_absent() {
         .collect();
     let full = run_cases(&text, "full").unwrap();
     let inputs_only = run_cases(&trimmed, "inputs").unwrap();
-    for ((_, a), (_, b)) in full.iter().zip(&inputs_only) {
-        assert_eq!(a, b);
+    for (a, b) in full.iter().zip(&inputs_only) {
+        assert_eq!(a.levels, b.levels);
     }
 }
 

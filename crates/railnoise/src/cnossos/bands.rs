@@ -2,6 +2,8 @@
 //! 50 Hz to 10 kHz, the 8 octave bands from 63 Hz to 8 kHz, energy sums in dB, and the
 //! resampling of a wavelength table onto the frequency bands at a speed.
 
+use std::sync::Arc;
+
 use serde::Serialize;
 
 use crate::roughness::RoughnessSpectrum;
@@ -85,10 +87,13 @@ pub fn octave_levels(third_octaves: &BandLevels) -> [f64; OCTAVES] {
 /// the end value is held (docs/cnossos.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WavelengthTable {
-    /// Nominal band wavelengths [m], decreasing.
-    wavelengths: Vec<f64>,
+    /// Nominal band wavelengths [m], decreasing. Shared: a table is cloned into every case
+    /// that names it, and a clone is then a reference count, not a copy.
+    #[serde(serialize_with = "shared_slice")]
+    wavelengths: Arc<[f64]>,
     /// The level of each band [dB].
-    levels_db: Vec<f64>,
+    #[serde(serialize_with = "shared_slice")]
+    levels_db: Arc<[f64]>,
 }
 
 impl WavelengthTable {
@@ -102,7 +107,7 @@ impl WavelengthTable {
                 .iter()
                 .map(|&exact| nominal_wavelength(exact))
                 .collect(),
-            levels_db: spectrum.levels_db().to_vec(),
+            levels_db: spectrum.levels_db().into(),
         }
     }
 
@@ -143,6 +148,14 @@ impl WavelengthTable {
         }
         out
     }
+}
+
+/// A shared slice written as the sequence it holds.
+fn shared_slice<S: serde::Serializer>(
+    values: &Arc<[f64]>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    serializer.collect_seq(values.iter())
 }
 
 /// The nominal label of the one-third-octave wavelength band whose exact centre is `exact`

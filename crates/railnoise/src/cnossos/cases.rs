@@ -110,6 +110,50 @@ impl Case {
 /// not the format's, a field that is not a number or not in its range, an id that is not in
 /// the catalogue, an unknown source height or running condition, a row of the wrong length.
 pub fn parse_cases(text: &str, source_name: &str) -> Result<Vec<Case>> {
+    let mut cases = Vec::new();
+    for_each_case(text, source_name, |case| {
+        cases.push(case);
+        Ok(())
+    })?;
+    Ok(cases)
+}
+
+/// What is kept of a case once it has been run: its fields as written and its levels.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseOutcome {
+    /// The input fields as written, in the order of [`INPUT_COLUMNS`].
+    pub inputs: Vec<String>,
+    /// The source height the levels are for.
+    pub height: SourceHeight,
+    /// The levels.
+    pub levels: CaseLevels,
+}
+
+/// Reads and runs every case ([`parse_cases`], [`Case::levels`]), each as soon as it is read,
+/// keeping only its fields and levels.
+///
+/// # Errors
+/// As for [`parse_cases`].
+pub fn run_cases(text: &str, source_name: &str) -> Result<Vec<CaseOutcome>> {
+    let mut outcomes = Vec::new();
+    for_each_case(text, source_name, |case| {
+        let levels = case.levels()?;
+        outcomes.push(CaseOutcome {
+            inputs: case.inputs,
+            height: case.height,
+            levels,
+        });
+        Ok(())
+    })?;
+    Ok(outcomes)
+}
+
+/// Reads the cases one by one and hands each to `each`, stopping at the first error.
+fn for_each_case(
+    text: &str,
+    source_name: &str,
+    mut each: impl FnMut(Case) -> Result<()>,
+) -> Result<()> {
     let fail = |row: usize, line: usize, column: &str, message: String| Error::CaseField {
         source_name: source_name.to_string(),
         row,
@@ -164,7 +208,7 @@ pub fn parse_cases(text: &str, source_name: &str) -> Result<Vec<Case>> {
         ));
     }
     let catalogue = Catalogue2015::get();
-    let mut cases = Vec::new();
+    let mut count = 0;
     for (index, record) in reader.records().enumerate() {
         let row = index + 1;
         let record = record.map_err(|e| {
@@ -339,7 +383,8 @@ pub fn parse_cases(text: &str, source_name: &str) -> Result<Vec<Case>> {
             }
             Operation::Constant { speed, flow }
         };
-        cases.push(Case {
+        count += 1;
+        each(Case {
             row,
             inputs: record
                 .iter()
@@ -360,24 +405,10 @@ pub fn parse_cases(text: &str, source_name: &str) -> Result<Vec<Case>> {
                 horizontal: phi,
                 vertical: psi.to_radians(),
             },
-        });
+        })?;
     }
-    if cases.is_empty() {
+    if count == 0 {
         return Err(fail(0, header_line, "", "no cases after the header".into()));
     }
-    Ok(cases)
-}
-
-/// Reads and runs every case ([`parse_cases`], [`Case::levels`]).
-///
-/// # Errors
-/// As for [`parse_cases`].
-pub fn run_cases(text: &str, source_name: &str) -> Result<Vec<(Case, CaseLevels)>> {
-    parse_cases(text, source_name)?
-        .into_iter()
-        .map(|case| {
-            let levels = case.levels()?;
-            Ok((case, levels))
-        })
-        .collect()
+    Ok(())
 }

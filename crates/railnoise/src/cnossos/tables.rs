@@ -269,8 +269,11 @@ impl SourceHeight {
 #[derive(Debug)]
 pub struct Catalogue2015 {
     vehicles: HashMap<u32, CatalogueVehicle>,
-    wavelength: HashMap<(String, u32), WavelengthTable>,
-    frequency: HashMap<(String, u32, Option<SourceHeight>), BandLevels>,
+    /// The table names of the files, each once; the maps below key a table by its index here,
+    /// so that a look-up allocates nothing.
+    names: Vec<String>,
+    wavelength: HashMap<(usize, u32), WavelengthTable>,
+    frequency: HashMap<(usize, u32, Option<SourceHeight>), BandLevels>,
 }
 
 impl Catalogue2015 {
@@ -288,7 +291,7 @@ impl Catalogue2015 {
     /// A wavelength table (`wheel_roughness`, `contact_filter`, `rail_roughness`,
     /// `impact_roughness`) by id.
     pub fn wavelength_table(&self, table: &str, id: u32) -> Option<&WavelengthTable> {
-        self.wavelength.get(&(table.to_string(), id))
+        self.wavelength.get(&(self.name_index(table)?, id))
     }
 
     /// A frequency table (`wheel_transfer`, `track_transfer`, `superstructure_transfer`:
@@ -299,7 +302,11 @@ impl Catalogue2015 {
         id: u32,
         height: Option<SourceHeight>,
     ) -> Option<&BandLevels> {
-        self.frequency.get(&(table.to_string(), id, height))
+        self.frequency.get(&(self.name_index(table)?, id, height))
+    }
+
+    fn name_index(&self, table: &str) -> Option<usize> {
+        self.names.iter().position(|name| name == table)
     }
 
     fn parse() -> Catalogue2015 {
@@ -330,6 +337,13 @@ impl Catalogue2015 {
             };
             vehicles.insert(vehicle.id, vehicle);
         }
+        let mut names: Vec<String> = Vec::new();
+        let mut index = |name: &str| -> usize {
+            names.iter().position(|n| n == name).unwrap_or_else(|| {
+                names.push(name.to_string());
+                names.len() - 1
+            })
+        };
         let mut wavelength = HashMap::new();
         let mut reader = commented_csv(CNOSSOS_2015_WAVELENGTH_TABLES_CSV);
         let wavelengths: Vec<f64> = reader
@@ -345,7 +359,7 @@ impl Catalogue2015 {
             let spectrum = RoughnessSpectrum::new(&wavelengths, &levels)
                 .expect("the compiled-in catalogue is on the band grid");
             wavelength.insert(
-                (r[0].to_string(), id(&r[1])),
+                (index(&r[0]), id(&r[1])),
                 WavelengthTable::from_spectrum(&spectrum),
             );
         }
@@ -362,12 +376,13 @@ impl Catalogue2015 {
             let levels: Vec<f64> = r.iter().skip(4).map(number).collect();
             assert_eq!(levels.len(), BANDS, "a catalogue row of 24 bands");
             frequency.insert(
-                (r[0].to_string(), id(&r[1]), height),
+                (index(&r[0]), id(&r[1]), height),
                 levels.try_into().expect("24 bands"),
             );
         }
         Catalogue2015 {
             vehicles,
+            names,
             wavelength,
             frequency,
         }
