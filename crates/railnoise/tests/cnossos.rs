@@ -1,6 +1,9 @@
 //! CNOSSOS-EU railway emission (Directive 2002/49/EC Annex II 2.3): the Commission's test
 //! workbook reproduced case by case, the compiled tables of the text in force against their
-//! files, and the speed dependence of rolling noise.
+//! files, the speed dependence of rolling noise, and the rules of the text in force.
+
+// The checks compare several spectra band by band, written as the equations index them.
+#![allow(clippy::needless_range_loop)]
 
 use std::path::PathBuf;
 
@@ -11,7 +14,8 @@ use railnoise::cnossos::tables::{
     ContactFilterA3, TrackType, WheelType,
 };
 use railnoise::cnossos::{
-    vehicle_power, Bridge, Coefficients, Operation, SourceHeight, Track, Vehicle, FREQUENCIES_HZ,
+    directional_power, line_emission, vehicle_power, Angles, Bridge, Catalogue2015, Coefficients,
+    Flow, Impact, Operation, SourceHeight, Track, Vehicle, FREQUENCIES_HZ,
 };
 use railnoise::roughness::{RailRoughness, WheelRoughness};
 use railnoise::units::{KMH, MM};
@@ -321,4 +325,152 @@ fn rolling_noise_rises_about_nine_db_per_doubling_of_speed() {
         assert!((8.0..=9.5).contains(&rise_a), "{levels:?}");
         assert!(rise < rise_a, "{levels:?}");
     }
+}
+
+fn running(speed_kmh: f64, per_hour: f64) -> Operation {
+    Operation::Constant {
+        speed: speed_kmh * KMH,
+        flow: per_hour / 3600.0,
+    }
+}
+
+#[test]
+fn the_text_in_force_reads_the_roughness_at_no_less_than_50_kmh() {
+    let (vehicle, track) = tread_braked_wagon();
+    let power = |v: f64, set| vehicle_power(&vehicle, &track, &running(v, 1.0), set).unwrap();
+    // Exactly the same numbers: the floor replaces the speed before anything is computed.
+    assert_eq!(
+        power(30.0, Coefficients::InForce).roughness,
+        power(50.0, Coefficients::InForce).roughness
+    );
+    assert_ne!(
+        power(30.0, Coefficients::Directive2015).roughness,
+        power(50.0, Coefficients::Directive2015).roughness
+    );
+    let tram = Vehicle {
+        tram: true,
+        ..vehicle.clone()
+    };
+    let tram_power = |v: f64| {
+        vehicle_power(&tram, &track, &running(v, 1.0), Coefficients::InForce)
+            .unwrap()
+            .roughness
+    };
+    assert_eq!(tram_power(20.0), tram_power(30.0));
+    assert_ne!(tram_power(30.0), tram_power(50.0));
+}
+
+#[test]
+fn impact_is_added_after_the_contact_filter_and_scales_with_joint_density() {
+    let (vehicle, track) = tread_braked_wagon();
+    let plain =
+        vehicle_power(&vehicle, &track, &running(80.0, 1.0), Coefficients::InForce).unwrap();
+    let single = impact_roughness_single().at_speed(80.0 * KMH);
+    for density in [0.01, 0.1] {
+        let jointed = Track {
+            impact: Some(Impact {
+                roughness: impact_roughness_single(),
+                joint_density: density,
+            }),
+            ..track.clone()
+        };
+        let power = vehicle_power(
+            &vehicle,
+            &jointed,
+            &running(80.0, 1.0),
+            Coefficients::InForce,
+        )
+        .unwrap();
+        for i in 0..FREQUENCIES_HZ.len() {
+            // L_R,TOT ⊕ (L_R,IMPACT-SINGLE + 10 log₁₀(n_l/0.01)), the impact without A3; 1e-9:
+            // rounding of the energy sums.
+            let raise = 10.0 * (density / 0.01f64).log10();
+            let expected = energy_sum(&[plain.roughness[i], single[i] + raise]);
+            assert!((power.roughness[i] - expected).abs() < 1e-9, "band {i}");
+        }
+    }
+}
+
+#[test]
+fn in_force_bridges_are_a_source_of_their_own_without_directivity() {
+    let (vehicle, track) = tread_braked_wagon();
+    let bridge = Track {
+        bridge: Bridge::Transfer(BridgeType::Plus10dBA.transfer()),
+        ..track
+    };
+    let power = vehicle_power(
+        &vehicle,
+        &bridge,
+        &running(100.0, 1.0),
+        Coefficients::InForce,
+    )
+    .unwrap();
+    let transfer = BridgeType::Plus10dBA.transfer();
+    for i in 0..FREQUENCIES_HZ.len() {
+        // L_R,TOT + L_H,BRIDGE + 10 log₁₀ 4 (eq. 2.3.18), to rounding.
+        let expected = power.roughness[i] + transfer[i] + 10.0 * 4f64.log10();
+        assert!((power.bridge[i] - expected).abs() < 1e-9);
+    }
+    // Along the track (φ = 0, ψ = 0) the dipole takes 20 dB off rolling noise (eq. 2.3.15,
+    // 10 log₁₀ 0.01) and nothing off the bridge; the vehicle has no traction or aerodynamic
+    // noise. To rounding.
+    let along = Angles {
+        horizontal: 0.0,
+        vertical: 0.0,
+    };
+    let directed = directional_power(&power, along, Coefficients::InForce);
+    for i in 0..FREQUENCIES_HZ.len() {
+        let expected = energy_sum(&[power.rolling[i] - 20.0, power.bridge[i]]);
+        assert!((directed[0][i] - expected).abs() < 1e-9, "band {i}");
+    }
+}
+
+#[test]
+fn aerodynamic_noise_counts_above_200_kmh_and_idling_is_traction_only() {
+    let catalogue = Catalogue2015::get();
+    let text = data("cnossos_rail_emission_cases_2015.csv");
+    let case = parse_cases(&text, "cases.csv").unwrap().remove(0);
+    let vehicle = &case.vehicle;
+    let power = |op: Operation| {
+        vehicle_power(vehicle, &case.track, &op, Coefficients::Directive2015).unwrap()
+    };
+    assert!(power(running(200.0, 1.0)).aerodynamic[1]
+        .iter()
+        .all(|l| *l == f64::NEG_INFINITY));
+    let at_reference = power(running(300.0, 1.0));
+    let table = catalogue
+        .frequency_table("aerodynamic", 3, Some(SourceHeight::B))
+        .unwrap();
+    // At V₀ = 300 km/h the term α log₁₀(V/V₀) is zero: the table itself, to rounding.
+    for (ours, tabled) in at_reference.aerodynamic[1].iter().zip(table) {
+        assert!((ours - tabled).abs() < 1e-9);
+    }
+    let idling = power(Operation::Idling {
+        idling_time: 3600.0,
+        reference_time: 12.0 * 3600.0,
+        section_length: 100.0,
+    });
+    assert!(idling.rolling.iter().all(|l| *l == f64::NEG_INFINITY));
+    assert_eq!(idling.traction, vehicle.traction.as_ref().unwrap().idling);
+}
+
+#[test]
+fn flows_add_in_energy() {
+    let (vehicle, track) = tread_braked_wagon();
+    let one = [Flow {
+        vehicle: &vehicle,
+        operation: running(100.0, 10.0),
+    }];
+    let two = [one[0], one[0]];
+    let single = line_emission(&one, &track, Angles::BROADSIDE, Coefficients::InForce).unwrap();
+    let double = line_emission(&two, &track, Angles::BROADSIDE, Coefficients::InForce).unwrap();
+    // Two equal flows are one of twice the flow: +10 log₁₀ 2 = 3.0103 dB, to rounding.
+    let rise = double.total(SourceHeight::A) - single.total(SourceHeight::A);
+    assert!((rise - 10.0 * 2f64.log10()).abs() < 1e-9, "{rise}");
+    let twice = [Flow {
+        vehicle: &vehicle,
+        operation: running(100.0, 20.0),
+    }];
+    let doubled = line_emission(&twice, &track, Angles::BROADSIDE, Coefficients::InForce).unwrap();
+    assert!((doubled.total(SourceHeight::A) - double.total(SourceHeight::A)).abs() < 1e-9);
 }

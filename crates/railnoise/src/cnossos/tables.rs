@@ -396,11 +396,11 @@ mod tests {
     #[test]
     fn the_catalogue_holds_every_row_of_its_files() {
         let catalogue = Catalogue2015::get();
-        // 20 vehicles; 12 wavelength rows; 45 frequency rows (the files' line counts less
-        // the source and header lines).
+        // 20 vehicles; 11 wavelength rows; 44 frequency rows (the files' line counts less
+        // the source and header lines): no row lost to a duplicate key.
         assert_eq!(catalogue.vehicles.len(), 20);
-        assert_eq!(catalogue.wavelength.len(), 12);
-        assert_eq!(catalogue.frequency.len(), 45);
+        assert_eq!(catalogue.wavelength.len(), 11);
+        assert_eq!(catalogue.frequency.len(), 44);
         let vehicle = catalogue.vehicle(7).unwrap();
         assert_eq!((vehicle.axles, vehicle.traction), (6, 7));
         let filter = catalogue.wavelength_table("contact_filter", 6).unwrap();
