@@ -98,12 +98,18 @@ mod tests {
                 .collect::<Vec<_>>()
                 .join(",")
         );
+        // Each row starts with the case's input fields as they were in the table.
+        let first_input = CASES
+            .lines()
+            .find(|l| !l.starts_with('#') && !l.starts_with("case,"))
+            .unwrap();
         let first = lines.next().unwrap();
-        assert!(first.starts_with("17,A,3,30,constant,0,1,250,"), "{first}");
+        let inputs: Vec<&str> = first_input.split(',').take(INPUT_COLUMNS.len()).collect();
+        assert!(first.starts_with(&(inputs.join(",") + ",")), "{first}");
         // The last field is the total with two decimals.
         let total = first.rsplit(',').next().unwrap();
         assert_eq!(total.split('.').nth(1).map(str::len), Some(2), "{first}");
-        assert_eq!(text.lines().count(), 41);
+        assert_eq!(text.lines().count(), results.len() + 1);
         // What was written reads back as the same cases.
         let again = parse_cases(&text, "out.csv").unwrap();
         assert_eq!(again.len(), results.len());

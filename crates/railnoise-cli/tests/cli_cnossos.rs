@@ -40,7 +40,8 @@ fn every_workbook_case_is_reproduced_by_the_command() {
             let (want, got): (f64, f64) = (want.parse().unwrap(), got.parse().unwrap());
             // Both are printed to two decimals: the workbook's rounding and ours, ±0.005 dB
             // each, and the computed value lies within 0.0055 dB of the workbook's before
-            // rounding (tests/cnossos.rs), so 0.01 dB holds after both roundings.
+            // rounding (tests/cnossos.rs), so 0.01 dB holds after both roundings; 1e-9 absorbs
+            // the binary rounding of the two decimal strings.
             assert!(
                 (want - got).abs() <= 0.01 + 1e-9,
                 "case {} {column}: {got} vs {want}",

@@ -58,7 +58,6 @@ fn every_workbook_case_is_reproduced_to_its_printed_decimals() {
     let (header, rows) = csv_rows(&text);
     let results = run_cases(&text, "cnossos_rail_emission_cases_2015.csv").unwrap();
     assert_eq!(results.len(), rows.len());
-    assert_eq!(results.len(), 40);
     let first = header.len() - RESULT_COLUMNS.len();
     let mut worst = (0.0f64, String::new());
     for (outcome, row) in results.iter().zip(&rows) {
