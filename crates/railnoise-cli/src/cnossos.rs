@@ -10,9 +10,11 @@ use railnoise::cnossos::cases::{run_cases, CaseOutcome, INPUT_COLUMNS, RESULT_CO
 use crate::output::Outputs;
 use crate::{say, InputError};
 
-/// Largest case table read [bytes]: a case is about 100 bytes, so 200 MB is two million cases,
-/// more than the full workbook (under 20 000) a hundred times over.
-pub const MAX_CASES_BYTES: u64 = 200 * 1024 * 1024;
+/// Largest case table read [bytes]: a case is about 100 bytes of text and 1.2 kB in memory
+/// once read (its fields and levels are all kept until the table is written), so 50 MB is
+/// half a million cases and about 0.6 GB: the full workbook (under 20 000 cases) 25 times
+/// over.
+pub const MAX_CASES_BYTES: u64 = 50 * 1024 * 1024;
 
 /// Runs the command: reads every case, computes them all, then writes `cnossos_cases.csv`
 /// (nothing when a row is bad).
