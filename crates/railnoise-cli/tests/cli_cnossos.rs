@@ -125,3 +125,19 @@ fn a_missing_table_is_the_users_to_fix() {
 fn common_header_name(column: usize) -> String {
     rows(CASES)[0][column].clone()
 }
+
+#[test]
+fn a_table_over_the_size_limit_is_refused_before_it_is_read_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    // One byte over 50 MB (`MAX_CASES_BYTES`).
+    let file = fs::File::create(dir.path().join("huge.csv")).unwrap();
+    file.set_len(50 * 1024 * 1024 + 1).unwrap();
+    let output = railnoise(&["cnossos", "--cases", "huge.csv"], dir.path());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("larger than the limit of 50 MB"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("out").exists());
+}
