@@ -19,6 +19,7 @@
 //!   after validation accepted the model), and any error not known to be the user's.
 
 mod cnossos;
+mod cnossos_flat;
 mod grid;
 mod hybrid_check;
 mod load;
@@ -203,6 +204,26 @@ enum Command {
         #[arg(long)]
         cases: PathBuf,
         /// Directory for cnossos_cases.csv.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Each flat of a scenario as a CNOSSOS-EU source: its equivalent roughness (eq. 10) on
+    /// the directive's wavelength grid 1000 … 0.8 mm in the form of Table G-4, and the rolling
+    /// noise L_W,0 of the [cnossos] vehicle with and without it.
+    ///
+    /// With no scenario, the Fig. 20 flat (new, 2 mm) at 80 km/h and 100 kN on a four-axle
+    /// cast-iron-braked vehicle (920 mm wheels, EN ISO 3095 rail, monoblock sleepers on a
+    /// medium pad).
+    CnossosFlat {
+        /// Scenario file (TOML): its [[defect]] tables, run, and its [cnossos] table.
+        scenario: Option<PathBuf>,
+        /// Speeds [km/h]; default the scenario's speed_kmh.
+        #[arg(long, allow_hyphen_values = true)]
+        speeds_kmh: Option<String>,
+        /// Static wheel loads [kN]; default the scenario's load.
+        #[arg(long, allow_hyphen_values = true)]
+        loads_kn: Option<String>,
+        /// Directory for cnossos_flat_roughness.csv and cnossos_flat.csv.
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
@@ -409,6 +430,17 @@ fn execute(command: Command) -> anyhow::Result<()> {
             &out,
         ),
         Command::Cnossos { cases, out } => cnossos::cnossos(&cases, &out),
+        Command::CnossosFlat {
+            scenario,
+            speeds_kmh,
+            loads_kn,
+            out,
+        } => cnossos_flat::cnossos_flat(
+            scenario.as_deref(),
+            speeds_kmh.as_deref(),
+            loads_kn.as_deref(),
+            &out,
+        ),
         Command::Template { which } => {
             template::template(which);
             Ok(())

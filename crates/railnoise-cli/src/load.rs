@@ -99,6 +99,11 @@ pub(crate) fn warn(warnings: &[String]) {
 /// Loads a scenario file, or the built-in reference scenario for `None`. Files the scenario
 /// names (profiles) are read relative to its directory.
 pub fn load(path: Option<&Path>) -> Result<Loaded> {
+    load_text(path, REFERENCE_SCENARIO, "built-in reference scenario")
+}
+
+/// As [`load`], with `default` (named `default_name` in messages) for `None`.
+pub fn load_text(path: Option<&Path>, default: &str, default_name: &str) -> Result<Loaded> {
     let (source, text, directory) = match path {
         Some(path) => {
             let text = read_scenario(path)?;
@@ -106,8 +111,8 @@ pub fn load(path: Option<&Path>) -> Result<Loaded> {
             (path.display().to_string(), text, directory)
         }
         None => (
-            "built-in reference scenario".to_string(),
-            REFERENCE_SCENARIO.to_string(),
+            default_name.to_string(),
+            default.to_string(),
             PathBuf::new(),
         ),
     };

@@ -207,3 +207,46 @@ fn several_roughness_sources_run_side_by_side_with_distinct_names() {
         &["unknown field `speed`"],
     );
 }
+
+#[test]
+fn noise_writes_the_cnossos_emission_beside_and_cnossos_flat_adds_the_flat() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(scenarios().join("noise-fig20.toml")).unwrap();
+    std::fs::write(
+        dir.path().join("c.toml"),
+        format!("{base}\n[cnossos]\naxles = 4\njoint_density_per_m = 0.02\n"),
+    )
+    .unwrap();
+    ok(&["noise", "c.toml"], dir.path());
+    let cnossos = rows(&dir.path().join("out/cnossos.csv"));
+    assert_eq!(
+        cnossos[0][..5].join(","),
+        "band_hz,track_db,vehicle_db,impact_db,total_db"
+    );
+    assert_eq!(cnossos.len(), 1 + 24);
+    all_finite(&cnossos, 0);
+    // The joints' part is there and below the total.
+    let impact: f64 = cnossos[12][3].parse().unwrap();
+    let total: f64 = cnossos[12][4].parse().unwrap();
+    assert!(impact < total, "{impact} {total}");
+
+    let stdout = ok(&["cnossos-flat", "c.toml", "--out", "flat"], dir.path());
+    assert!(stdout.contains("dB(A) with 1 flat(s)"), "{stdout}");
+    let roughness = rows(&dir.path().join("flat/cnossos_flat_roughness.csv"));
+    assert_eq!(
+        roughness[0].join(","),
+        "defect,speed_kmh,load_kn,wavelength_mm,req_db,impact_single_db"
+    );
+    // The directive's 32 wavelength bands, by their nominal labels.
+    assert_eq!(roughness.len(), 1 + 32);
+    assert_eq!(
+        (&roughness[1][3][..], &roughness[32][3][..]),
+        ("1000", "0.8")
+    );
+    let levels = rows(&dir.path().join("flat/cnossos_flat.csv"));
+    assert_eq!(levels.len(), 1 + 24);
+    for row in &levels[1..] {
+        let [without, with]: [f64; 2] = [row[4].parse().unwrap(), row[6].parse().unwrap()];
+        assert!(with > without, "{row:?}");
+    }
+}

@@ -22,7 +22,7 @@ pub use chart::{Figure, Panel, ReceptanceCurve, Series, Stroke};
 pub use hybrid::{grid_plot, hybrid_plot};
 pub use impact::time_history_plot;
 pub use mesh::mesh_figure;
-pub use noise_spectra::{noise_components_plot, noise_spectra_plot};
+pub use noise_spectra::{noise_components_plot, noise_spectra_plot, ReferenceCurve};
 pub use noise_sweep::{noise_sweep_plot, SpeedCurve};
 pub use spectra::{force_spectrum_plot, roughness_plot};
 pub use sweep::sweep_plot;

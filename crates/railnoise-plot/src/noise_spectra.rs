@@ -37,16 +37,53 @@ fn case_of(outcome: &NoiseOutcome) -> String {
 }
 
 /// Fig. 20: one panel per source. A source at one speed and load shows its total and its
-/// wheel, rail and sleeper components; at several, the total at each.
+/// wheel, rail and sleeper components; at several, the total at each. Each reference curve
+/// is drawn as markers on the panels of rolling roughness at its speed.
 ///
 /// # Errors
 /// A drawing failure.
-pub fn noise_spectra_plot(outcomes: &[NoiseOutcome]) -> Result<Figure> {
+pub fn noise_spectra_plot(
+    outcomes: &[NoiseOutcome],
+    references: &[ReferenceCurve],
+) -> Result<Figure> {
     let panels: Vec<Panel> = by_source(outcomes)
         .iter()
-        .map(|group| spectra_panel(group))
+        .map(|group| {
+            let mut panel = spectra_panel(group);
+            if group[0].defect.is_none() {
+                for r in references {
+                    if group.iter().any(|o| o.speed_kmh == r.speed_kmh) {
+                        let label = if group.len() == 1 {
+                            r.label.clone()
+                        } else {
+                            format!("{}, {} km/h", r.label, r.speed_kmh)
+                        };
+                        panel.series.push(Series::points(
+                            label,
+                            r.bands_hz.clone(),
+                            r.levels_db.clone(),
+                        ));
+                    }
+                }
+            }
+            panel
+        })
         .collect();
     render(&panels, 900, PANEL_HEIGHT)
+}
+
+/// A spectrum of another method drawn beside a rolling-noise source at one speed (the
+/// CNOSSOS-EU estimate per wheel and rail).
+#[derive(Debug, Clone)]
+pub struct ReferenceCurve {
+    /// Legend entry.
+    pub label: String,
+    /// The speed it is for [km/h].
+    pub speed_kmh: f64,
+    /// Band frequencies [Hz].
+    pub bands_hz: Vec<f64>,
+    /// Levels [dB re 1 pW].
+    pub levels_db: Vec<f64>,
 }
 
 fn spectra_panel(group: &[&NoiseOutcome]) -> Panel {

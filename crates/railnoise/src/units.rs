@@ -87,6 +87,8 @@ impl Unit {
     pub const MN_PER_M2: Unit = Unit::new("MN/m²", 1e6);
     /// Square metre.
     pub const M2: Unit = Unit::new("m²", 1.0);
+    /// Per metre (joints per metre of track).
+    pub const PER_M: Unit = Unit::new("1/m", 1.0);
     /// Square centimetre.
     pub const CM2: Unit = Unit::new("cm²", 1e-4);
     /// Metre to the fourth.

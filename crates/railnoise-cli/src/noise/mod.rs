@@ -168,9 +168,18 @@ pub fn noise_command(
         "noise_summary.json",
         serde_json::to_string_pretty(&summary(&prepared, &outcomes)?)? + "\n",
     );
+    let cnossos = match &prepared.scenario.cnossos {
+        Some(spec) => Some(located(&prepared.source, cnossos_beside(spec, &speeds))?),
+        None => None,
+    };
+    let references: Vec<railnoise_plot::ReferenceCurve> =
+        cnossos.iter().flat_map(|c| c.curves.clone()).collect();
+    if let Some(c) = &cnossos {
+        outputs.add("cnossos.csv", csv_table(&CNOSSOS_COLUMNS, c.rows.clone())?);
+    }
     outputs.add_figure(
         "noise_spectra",
-        railnoise_plot::noise_spectra_plot(&outcomes)?,
+        railnoise_plot::noise_spectra_plot(&outcomes, &references)?,
     );
     outputs.add_figure(
         "noise_components",
@@ -213,7 +222,10 @@ fn list(values: &[f64]) -> String {
 }
 
 /// A CSV table: the header, then the rows.
-fn csv_table(columns: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> Result<Vec<u8>> {
+pub(crate) fn csv_table(
+    columns: &[&str],
+    rows: impl IntoIterator<Item = Vec<String>>,
+) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(columns)?;
     for row in rows {
@@ -297,4 +309,77 @@ fn summary(prepared: &Prepared, outcomes: &[NoiseOutcome]) -> Result<serde_json:
         },
         "conventions": "sound power of one wheel and its track (one rail), dB re 1 pW; L_WA A-weighted per band at its exact centre (IEC 61672-1) and summed over 50 Hz-10 kHz",
     }))
+}
+
+/// The columns of `cnossos.csv`: L_W,0 per vehicle of rolling noise through the track and the
+/// vehicle, the joints' impact part, and the total (rolling and bridge), dB re 1 pW; then the
+/// speed and the total per wheel and rail (L_W,0 − 10 lg 2N_a, beside one wheel and its track).
+const CNOSSOS_COLUMNS: [&str; 7] = [
+    "band_hz",
+    "track_db",
+    "vehicle_db",
+    "impact_db",
+    "total_db",
+    "speed_kmh",
+    "per_wheel_and_rail_db",
+];
+
+/// The CNOSSOS-EU emission of the scenario's `[cnossos]` vehicle and track at each speed.
+struct CnossosBeside {
+    rows: Vec<Vec<String>>,
+    curves: Vec<railnoise_plot::ReferenceCurve>,
+}
+
+fn cnossos_beside(
+    spec: &railnoise::scenario::CnossosSpec,
+    speeds: &[f64],
+) -> railnoise::Result<CnossosBeside> {
+    use railnoise::cnossos::{vehicle_power, Operation, FREQUENCIES_HZ};
+    let vehicle = spec.vehicle()?;
+    let track = spec.track()?;
+    let welded = railnoise::cnossos::Track {
+        impact: None,
+        ..track.clone()
+    };
+    let energy = |l: f64| 10f64.powf(l / 10.0);
+    let cell = |l: f64| {
+        if l.is_finite() {
+            l.to_string()
+        } else {
+            String::new()
+        }
+    };
+    // One wheel and one rail of the 2 N_a of a vehicle.
+    let share = 10.0 * (2.0 * f64::from(vehicle.axles)).log10();
+    let (mut rows, mut curves) = (Vec::new(), Vec::new());
+    for &speed_kmh in speeds {
+        let operation = Operation::Constant {
+            speed: speed_kmh / 3.6,
+            flow: 1.0,
+        };
+        let power = vehicle_power(&vehicle, &track, &operation, spec.coefficients())?;
+        let smooth = vehicle_power(&vehicle, &welded, &operation, spec.coefficients())?;
+        let mut per_wheel = Vec::new();
+        for (i, band) in FREQUENCIES_HZ.iter().enumerate() {
+            let total = 10.0 * (energy(power.rolling[i]) + energy(power.bridge[i])).log10();
+            let joints = (energy(power.rolling[i]) - energy(smooth.rolling[i])).max(0.0);
+            per_wheel.push(total - share);
+            rows.push(vec![
+                band.to_string(),
+                cell(power.track[i]),
+                cell(power.vehicle[i]),
+                cell(10.0 * joints.log10()),
+                cell(total),
+                speed_kmh.to_string(),
+                cell(total - share),
+            ]);
+        }
+        curves.push(railnoise_plot::ReferenceCurve {
+            label: format!("CNOSSOS-EU per wheel and rail ({} axles)", vehicle.axles),
+            speed_kmh,
+            bands_hz: FREQUENCIES_HZ.to_vec(),
+            levels_db: per_wheel,
+        });
+    }
+    Ok(CnossosBeside { rows, curves })
 }

@@ -15,6 +15,8 @@
 //! * [`tables`]: the coefficient tables, compiled in: the text in force, and the 2015
 //!   catalogues of the Commission's reference program ([`Catalogue2015`]).
 //! * [`cases`]: the reference program's test-case format (one case a CSV row) and its run.
+//! * [`FlatImpact`] and [`vehicle_with_flats`]: a wheel flat's equivalent roughness as an
+//!   impact roughness of Table G-4's form, and a vehicle's rolling noise with it.
 //!
 //! [`Coefficients`] selects the rules that differ between the two coefficient sets. Every
 //! interpretation is stated in `docs/cnossos.md`. SI inside (speeds in m/s, times in s), dB at
@@ -23,6 +25,7 @@
 pub mod bands;
 pub mod cases;
 pub mod directivity;
+mod flat;
 mod line;
 mod sources;
 pub mod tables;
@@ -31,6 +34,7 @@ use serde::{Deserialize, Serialize};
 
 pub use bands::{WavelengthTable, BANDS, FREQUENCIES_HZ, OCTAVES, OCTAVE_FREQUENCIES_HZ};
 pub use directivity::{Angles, VerticalDirectivity};
+pub use flat::{vehicle_with_flats, FlatImpact, FlatVehicle, LONGEST_BAND, SHORTEST_BAND};
 pub use line::{directional_power, line_emission, Flow, LineEmission};
 pub use sources::{
     squeal_excess_db, vehicle_power, Aerodynamic, Bridge, Impact, Operation, Track, Traction,

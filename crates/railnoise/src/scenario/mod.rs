@@ -4,6 +4,7 @@
 //! A scenario lists one or more `[[defect]]` cases; each becomes a [`Case`] ready to run at
 //! any speed and load.
 
+mod cnossos;
 mod contact;
 mod defect;
 mod lateral;
@@ -18,6 +19,7 @@ mod spectra;
 mod track;
 mod wheel;
 
+pub use cnossos::{BridgeName, CnossosSpec};
 pub use contact::ContactSpec;
 pub use defect::{kebab, DefectKind, DefectSpec, ReadFile};
 pub use lateral::{LateralTrackSpec, DEFAULT_CONTACT_OFFSET_MM};
@@ -113,6 +115,9 @@ pub struct Scenario {
     /// The noise stage's sources and accuracy.
     #[serde(default, skip_serializing_if = "is_default")]
     pub noise: NoiseSpec,
+    /// A CNOSSOS-EU vehicle and track beside the physical model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cnossos: Option<CnossosSpec>,
     /// The defect cases.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub defect: Vec<DefectSpec>,
@@ -252,6 +257,11 @@ impl Scenario {
         self.noise
             .check(&mut checker)
             .map_err(|e| e.within("[noise]"))?;
+        if let Some(cnossos) = &self.cnossos {
+            cnossos
+                .check(&mut checker)
+                .map_err(|e| e.within("[cnossos]"))?;
+        }
         for (i, spec) in self.defect.iter().enumerate() {
             spec.check(&mut checker, self.wheel_radius_or_default())
                 .map_err(|e| e.within(defect_context(i, spec)))?;
