@@ -50,19 +50,7 @@ pub fn cnossos_flat(
         "the built-in Fig. 20 case (new 2 mm flat, 100 kN, 80 km/h)",
     )?;
     let source = &loaded.source;
-    let speeds = match speeds_kmh {
-        Some(text) => parse_grid(text, "--speeds-kmh")?,
-        None => vec![located(
-            source,
-            loaded
-                .scenario
-                .speed_kmh
-                .ok_or_else(|| railnoise::Error::MissingKey {
-                    table: "(top level; or give --speeds-kmh)".to_string(),
-                    key: "speed_kmh".to_string(),
-                }),
-        )?],
-    };
+    let speeds = crate::grid::speeds_or_scenario(speeds_kmh, loaded.scenario.speed_kmh, source)?;
     let loads = match loads_kn {
         Some(text) => parse_grid(text, "--loads-kn")?,
         None => vec![located(source, loaded.scenario.vehicle())?.static_load_kn],

@@ -69,6 +69,28 @@ fn range(start: f64, stop: f64, step: f64) -> Result<Vec<f64>, String> {
     Ok(values)
 }
 
+/// The speeds of `--speeds-kmh`, or the scenario's `speed_kmh` without the flag.
+///
+/// # Errors
+/// A bad grid; no flag and no `speed_kmh` in the scenario (named `source`).
+pub fn speeds_or_scenario(
+    flag: Option<&str>,
+    scenario_speed: Option<f64>,
+    source: &str,
+) -> Result<Vec<f64>> {
+    match (flag, scenario_speed) {
+        (Some(text), _) => parse_grid(text, "--speeds-kmh"),
+        (None, Some(speed)) => Ok(vec![speed]),
+        (None, None) => crate::load::located(
+            source,
+            Err(railnoise::Error::MissingKey {
+                table: "(top level; or give --speeds-kmh)".to_string(),
+                key: "speed_kmh".to_string(),
+            }),
+        ),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

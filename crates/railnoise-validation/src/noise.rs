@@ -11,11 +11,9 @@
 
 use anyhow::{Context, Result};
 use railnoise::contact::ContactFilter;
-use railnoise::radiation::uic60_outline;
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
 use railnoise::study::{
-    noise_sources, noise_sweep, radiation_bands, slope_per_decade, NoiseOutcome, NoiseSetup,
-    NoiseSource, WheelRadiationTable,
+    noise_sources, noise_sweep, slope_per_decade, NoiseOutcome, NoiseSetup, NoiseSource,
 };
 use railnoise_plot::{noise_sweep_plot, SpeedCurve};
 
@@ -51,12 +49,7 @@ struct Runs {
 fn runs() -> Result<Runs> {
     let read = |_: &str| Err("no files".to_string());
     let scenario = Scenario::from_toml(NOISE_FIG21_SCENARIO)?;
-    let wheel = scenario.modal_wheel.modal_wheel(0.46, &read, &mut |_| {})?;
-    let settings = scenario.radiation.settings()?;
-    let bands = radiation_bands();
-    let table = WheelRadiationTable::preset_for(&wheel, &settings, &bands)
-        .context("the shipped radiation table of the preset wheel")?;
-    let setup = NoiseSetup::new(&scenario, wheel, &table, &uic60_outline(), &bands)?;
+    let setup = NoiseSetup::of_scenario(&scenario, &read)?;
     let sources = noise_sources(&scenario, &read)?;
     let only = |labels: &[&str]| -> Vec<NoiseSource> {
         sources

@@ -6,11 +6,8 @@
 //! time-domain runs) ≤ 3 s on two cores.
 
 use divan::Bencher;
-use railnoise::radiation::uic60_outline;
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
-use railnoise::study::{
-    noise_sources, noise_sweep, radiation_bands, NoiseSetup, WheelRadiationTable,
-};
+use railnoise::study::{noise_sources, noise_sweep, NoiseSetup};
 
 fn main() {
     divan::main();
@@ -19,14 +16,7 @@ fn main() {
 /// The Fig. 21 scenario's noise model: the preset wheel (34 modes below 6 kHz, its shipped
 /// radiation table) on the Table 1 track, contact 10 mm off the crown, 24 bands 50 Hz–10 kHz.
 fn setup(scenario: &Scenario) -> NoiseSetup {
-    let wheel = scenario
-        .modal_wheel
-        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-        .unwrap();
-    let settings = scenario.radiation.settings().unwrap();
-    let bands = radiation_bands();
-    let table = WheelRadiationTable::preset_for(&wheel, &settings, &bands).unwrap();
-    NoiseSetup::new(scenario, wheel, &table, &uic60_outline(), &bands).unwrap()
+    NoiseSetup::of_scenario(scenario, &|_| Err("no files".into())).unwrap()
 }
 
 /// One spectrum at 100 kN and 0 dB of roughness in every band. Band means run one band after

@@ -214,3 +214,26 @@ fn one_axle_is_within_5_db_of_cnossos_where_the_models_share_their_physics() {
         }
     }
 }
+
+#[test]
+fn a_scenario_names_the_files_of_its_noise_setup() {
+    use railnoise::scenario::{Scenario, NOISE_FIG20_SCENARIO};
+    use railnoise::study::NoiseSetup;
+    let text = format!("{NOISE_FIG20_SCENARIO}\n[radiation]\nrail_outline_file = \"rail.csv\"\n");
+    let scenario = Scenario::from_toml(&text).unwrap();
+    let error = NoiseSetup::of_scenario(&scenario, &|name| Err(format!("no {name} here")))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("[radiation] rail_outline_file = \"rail.csv\": no rail.csv here"),
+        "{error}"
+    );
+    // Without files: the preset wheel's shipped table and the UIC 60.
+    let setup = NoiseSetup::of_scenario(
+        &Scenario::from_toml(NOISE_FIG20_SCENARIO).unwrap(),
+        &|_| Err("no files".into()),
+    )
+    .unwrap();
+    assert_eq!(setup.bands.len(), 24);
+    assert_eq!(setup.wheel.modes.len(), 34);
+}

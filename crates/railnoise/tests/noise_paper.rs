@@ -11,11 +11,9 @@
 use std::sync::OnceLock;
 
 use railnoise::contact::ContactFilter;
-use railnoise::radiation::uic60_outline;
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
 use railnoise::study::{
-    noise_sources, noise_sweep, radiation_bands, slope_per_decade, NoiseOutcome, NoiseSetup,
-    NoiseSource, WheelRadiationTable,
+    noise_sources, noise_sweep, slope_per_decade, NoiseOutcome, NoiseSetup, NoiseSource,
 };
 
 /// Fig. 21's speeds [km/h].
@@ -35,14 +33,7 @@ fn study() -> &'static Study {
     static STUDY: OnceLock<Study> = OnceLock::new();
     STUDY.get_or_init(|| {
         let scenario = Scenario::from_toml(NOISE_FIG21_SCENARIO).unwrap();
-        let wheel = scenario
-            .modal_wheel
-            .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-            .unwrap();
-        let settings = scenario.radiation.settings().unwrap();
-        let bands = radiation_bands();
-        let table = WheelRadiationTable::preset_for(&wheel, &settings, &bands).expect("preset");
-        let setup = NoiseSetup::new(&scenario, wheel, &table, &uic60_outline(), &bands).unwrap();
+        let setup = NoiseSetup::of_scenario(&scenario, &|_| Err("no files".into())).unwrap();
         let sources = noise_sources(&scenario, &|_| Err("no files".into())).unwrap();
         Study { setup, sources }
     })

@@ -107,19 +107,8 @@ pub fn noise_command(
         NOISE_FIG20_SCENARIO,
         "the built-in Fig. 20 case (new 2 mm flat and tread-braked roughness, 100 kN, 80 km/h)",
     )?;
-    let speeds = match speeds_kmh {
-        Some(text) => crate::grid::parse_grid(text, "--speeds-kmh")?,
-        None => vec![located(
-            &prepared.source,
-            prepared
-                .scenario
-                .speed_kmh
-                .ok_or_else(|| railnoise::Error::MissingKey {
-                    table: "(top level; or give --speeds-kmh)".to_string(),
-                    key: "speed_kmh".to_string(),
-                }),
-        )?],
-    };
+    let speeds =
+        crate::grid::speeds_or_scenario(speeds_kmh, prepared.scenario.speed_kmh, &prepared.source)?;
     let load = located(&prepared.source, prepared.scenario.vehicle())?.static_load_kn;
     let input = input.unwrap_or(prepared.scenario.noise.input.unwrap_or_default());
     let steps = noise_sweep_steps(&prepared.sources, speeds.len(), 1);

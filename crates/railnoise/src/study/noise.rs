@@ -115,6 +115,50 @@ impl NoiseSetup {
         })
     }
 
+    /// The setup of `scenario` with nothing but the scenario: its `[modal_wheel]` solved
+    /// (the preset without one), the wheel's radiation from `[radiation] radiation_file`, else
+    /// the shipped preset table when it belongs to the wheel, else computed (seconds of
+    /// boundary elements); the rail outline of `rail_outline_file`, else the UIC 60's. Files
+    /// are read through `read_file`. The command-line tool does the same with progress bars.
+    ///
+    /// # Errors
+    /// Those of [`NoiseSetup::new`], of the wheel's modes and radiation, and of the files.
+    pub fn of_scenario(
+        scenario: &Scenario,
+        read_file: crate::scenario::ReadFile,
+    ) -> Result<NoiseSetup> {
+        let wheel = scenario
+            .modal_wheel
+            .modal_wheel(scenario.wheel_radius_or_default(), read_file, &mut |_| {})
+            .map_err(|e| e.within("[modal_wheel]"))?;
+        let settings = scenario.radiation.settings()?;
+        let bands = crate::study::radiation_bands();
+        let unreadable = |key: &str, name: &str, message: String| Error::Inconsistent {
+            message: format!("[radiation] {key} = \"{name}\": {message}"),
+        };
+        let table = match &scenario.radiation.radiation_file {
+            Some(name) => {
+                let text = read_file(name).map_err(|m| unreadable("radiation_file", name, m))?;
+                WheelRadiationTable::from_json(&text)?
+            }
+            None => match WheelRadiationTable::preset_for(&wheel, &settings, &bands) {
+                Some(table) => table,
+                None => {
+                    let rows = crate::study::wheel_radiation(&wheel, &settings, &bands, &|| {})?;
+                    WheelRadiationTable::new(&wheel, &settings, rows)
+                }
+            },
+        };
+        let outline = match &scenario.radiation.rail_outline_file {
+            Some(name) => {
+                let text = read_file(name).map_err(|m| unreadable("rail_outline_file", name, m))?;
+                crate::radiation::outline_from_csv(&text)?
+            }
+            None => crate::radiation::uic60_outline(),
+        };
+        NoiseSetup::new(scenario, wheel, &table, &outline, &bands)
+    }
+
     /// Vertical (linearised Hertz) and lateral (Mindlin) contact stiffness at a static load
     /// W [N] [N/m].
     ///
