@@ -229,11 +229,11 @@ fn a_scenario_names_the_files_of_its_noise_setup() {
         "{error}"
     );
     // Without files: the preset wheel's shipped table and the UIC 60.
-    let setup = NoiseSetup::of_scenario(
-        &Scenario::from_toml(NOISE_FIG20_SCENARIO).unwrap(),
-        &|_| Err("no files".into()),
-    )
-    .unwrap();
+    let setup =
+        NoiseSetup::of_scenario(&Scenario::from_toml(NOISE_FIG20_SCENARIO).unwrap(), &|_| {
+            Err("no files".into())
+        })
+        .unwrap();
     assert_eq!(setup.bands.len(), 24);
     assert_eq!(setup.wheel.modes.len(), 34);
 }
