@@ -81,3 +81,21 @@ fn fig13_sweep(bencher: Bencher) {
     let steps = sweep();
     bencher.counter(ItemsCount::new(steps)).bench(sweep);
 }
+
+/// The Fig. 13 sweep as `railnoise sweep` computes it (issue 13's starting point): the four
+/// flats × 10…200 km/h at 100 kN, every revolution recorded for its spectra, band levels and
+/// R_eq 10 Hz–10 kHz. Run with `RAYON_NUM_THREADS=1` for the one-core figure.
+#[divan::bench(sample_count = 10)]
+fn fig13_sweep_with_spectra(bencher: Bencher) {
+    use railnoise::paper;
+    use railnoise::scenario::Case;
+    use railnoise::spectrum::third_octave_bands;
+    let case = Case::reference();
+    let flats: Vec<Case> = paper::fig13_flats()
+        .into_iter()
+        .map(|flat| case.with_defect(flat).unwrap())
+        .collect();
+    let speeds: Vec<f64> = (1..=20).map(|i| 10.0 * f64::from(i)).collect();
+    let bands = third_octave_bands();
+    bencher.bench(|| railnoise::study::sweep(&flats, &speeds, &[100.0], &bands, &|| {}).unwrap());
+}
