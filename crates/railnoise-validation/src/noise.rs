@@ -13,7 +13,8 @@ use anyhow::{Context, Result};
 use railnoise::contact::ContactFilter;
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
 use railnoise::study::{
-    noise_sources, noise_sweep, slope_per_decade, NoiseOutcome, NoiseSetup, NoiseSource,
+    lwa_slope, noise_sources, noise_sweep, speed_curve as curve, NoiseOutcome, NoiseSetup,
+    NoiseSource,
 };
 use railnoise_plot::{noise_sweep_plot, SpeedCurve};
 
@@ -109,25 +110,9 @@ impl Runs {
     }
 }
 
-/// The outcomes of one source (the roughness: `None`) at one load, in speed order.
-fn curve<'a>(out: &'a [NoiseOutcome], source: Option<&str>, load: f64) -> Vec<&'a NoiseOutcome> {
-    out.iter()
-        .filter(|o| o.load_kn == load)
-        .filter(|o| match source {
-            Some(label) => o.source == label,
-            None => o.defect.is_none(),
-        })
-        .collect()
-}
-
 /// Least-squares slope over speeds in [low, high] [dB per decade].
 fn slope(curve: &[&NoiseOutcome], low: f64, high: f64) -> f64 {
-    let (v, l): (Vec<f64>, Vec<f64>) = curve
-        .iter()
-        .filter(|o| (low..=high).contains(&o.speed_kmh))
-        .map(|o| (o.speed_kmh, o.levels.total))
-        .unzip();
-    slope_per_decade(&v, &l).unwrap_or(f64::NAN)
+    lwa_slope(curve, low, high).unwrap_or(f64::NAN)
 }
 
 /// The levels of a curve, for a figure.

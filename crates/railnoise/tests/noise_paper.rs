@@ -13,7 +13,7 @@ use std::sync::OnceLock;
 use railnoise::contact::ContactFilter;
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG21_SCENARIO};
 use railnoise::study::{
-    noise_sources, noise_sweep, slope_per_decade, NoiseOutcome, NoiseSetup, NoiseSource,
+    lwa_slope, noise_sources, noise_sweep, speed_curve, NoiseOutcome, NoiseSetup, NoiseSource,
 };
 
 /// Fig. 21's speeds [km/h].
@@ -105,32 +105,16 @@ fn roughness(kind: ContactFilter, fixed_kn: Option<f64>) -> Vec<NoiseOutcome> {
     .unwrap()
 }
 
-/// The outcomes of one source (the roughness: `None`) at one load, in speed order.
-fn curve<'a>(out: &'a [NoiseOutcome], source: Option<&str>, load: f64) -> Vec<&'a NoiseOutcome> {
-    out.iter()
-        .filter(|o| o.load_kn == load)
-        .filter(|o| match source {
-            Some(label) => o.source == label,
-            None => o.defect.is_none(),
-        })
-        .collect()
-}
-
 /// Least-squares slope over speeds in [low, high] [dB per decade].
 fn slope(curve: &[&NoiseOutcome], low: f64, high: f64) -> f64 {
-    let (v, l): (Vec<f64>, Vec<f64>) = curve
-        .iter()
-        .filter(|o| (low..=high).contains(&o.speed_kmh))
-        .map(|o| (o.speed_kmh, o.levels.total))
-        .unzip();
-    slope_per_decade(&v, &l).unwrap()
+    lwa_slope(curve, low, high).unwrap()
 }
 
 #[test]
 fn roughness_noise_rises_steeper_than_the_papers_30_db_per_decade_with_the_analytic_filter() {
     let analytic = roughness(ContactFilter::Analytic, None);
-    let analytic = curve(&analytic, None, 100.0);
-    let cnossos = curve(fig21(), None, 100.0);
+    let analytic = speed_curve(&analytic, None, 100.0);
+    let cnossos = speed_curve(fig21(), None, 100.0);
     let (sa, sc) = (slope(&analytic, 30.0, 120.0), slope(&cnossos, 30.0, 120.0));
     let (low, high) = (slope(&analytic, 30.0, 60.0), slope(&analytic, 60.0, 120.0));
     println!(
@@ -149,7 +133,7 @@ fn roughness_noise_rises_steeper_than_the_papers_30_db_per_decade_with_the_analy
                 "  {:6} Hz {:6.1} {:6.1} {:6.1} {:6.1}",
                 b.band.nominal,
                 b.roughness_db(),
-                b.contact_filter_db,
+                b.contact_filter_db(),
                 db(p.wheel),
                 db(p.rail_vertical + p.rail_lateral + p.sleeper)
             );
@@ -183,10 +167,10 @@ fn roughness_noise_rises_steeper_than_the_papers_30_db_per_decade_with_the_analy
 #[test]
 fn a_new_2_mm_flat_rises_about_20_db_per_decade_and_is_louder_than_roughness() {
     let out = fig21();
-    let flat = curve(out, Some(NEW_2MM), 100.0);
+    let flat = speed_curve(out, Some(NEW_2MM), 100.0);
     let analytic = roughness(ContactFilter::Analytic, None);
-    let analytic = curve(&analytic, None, 100.0);
-    let cnossos = curve(out, None, 100.0);
+    let analytic = speed_curve(&analytic, None, 100.0);
+    let cnossos = speed_curve(out, None, 100.0);
     let s_flat = slope(&flat, 40.0, 200.0);
     let (sa, sc) = (slope(&analytic, 30.0, 120.0), slope(&cnossos, 30.0, 120.0));
     println!(
@@ -221,7 +205,9 @@ fn a_new_2_mm_flat_rises_about_20_db_per_decade_and_is_louder_than_roughness() {
                     println!(
                         "{} km/h, {} Hz: flat {pf:.2e} W <= roughness {pr:.2e} W \
                          (CNOSSOS filter {:.1} dB)",
-                        f.speed_kmh, fb.band.nominal, rb.contact_filter_db
+                        f.speed_kmh,
+                        fb.band.nominal,
+                        rb.contact_filter_db()
                     );
                     assert!(!twins_type, "with the analytic filter, in every band");
                     quieter_with_cnossos.push(fb.band.nominal);
@@ -242,8 +228,8 @@ fn a_new_2_mm_flat_rises_about_20_db_per_decade_and_is_louder_than_roughness() {
 fn halving_the_load_lowers_the_2_mm_rounded_flat_by_about_3_db() {
     let out = fig21();
     let (full, half) = (
-        curve(out, Some(ROUNDED_2MM), 100.0),
-        curve(out, Some(ROUNDED_2MM), 50.0),
+        speed_curve(out, Some(ROUNDED_2MM), 100.0),
+        speed_curve(out, Some(ROUNDED_2MM), 50.0),
     );
     let drops: Vec<f64> = full
         .iter()
@@ -266,7 +252,7 @@ fn halving_the_load_lowers_the_2_mm_rounded_flat_by_about_3_db() {
 #[test]
 fn roughness_noise_changes_by_under_a_decibel_when_the_load_halves_with_the_filter_fixed() {
     let change = |out: &[NoiseOutcome]| -> Vec<f64> {
-        let (full, half) = (curve(out, None, 100.0), curve(out, None, 50.0));
+        let (full, half) = (speed_curve(out, None, 100.0), speed_curve(out, None, 50.0));
         full.iter()
             .zip(&half)
             .map(|(a, b)| b.levels.total - a.levels.total)
@@ -306,7 +292,10 @@ fn roughness_noise_changes_by_under_a_decibel_when_the_load_halves_with_the_filt
 fn the_x0_input_is_louder_than_the_equivalent_roughness_once_contact_is_lost() {
     let (er, x0) = (fig21(), x0());
     for flat in [ROUNDED_2MM, NEW_2MM] {
-        let (a, b) = (curve(er, Some(flat), 100.0), curve(x0, Some(flat), 100.0));
+        let (a, b) = (
+            speed_curve(er, Some(flat), 100.0),
+            speed_curve(x0, Some(flat), 100.0),
+        );
         let mut lost = 0;
         for (a, b) in a.iter().zip(&b) {
             assert_eq!(a.speed_kmh, b.speed_kmh);

@@ -40,7 +40,6 @@
 
 mod hybrid;
 mod noise;
-mod noise_rows;
 mod outcome;
 mod radiation;
 mod rows;
@@ -52,11 +51,11 @@ pub use crate::radiation::{RadiationSettings, RailRadiationRow, SleeperRadiation
 pub use crate::vibration::{ModeKey, WheelRadiationRow, WheelRadiationTable};
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 pub use noise::{
-    filter_name, noise_sources, noise_sweep, noise_sweep_steps, sensitivity, slope_per_decade,
-    DefectRun, NoiseBand, NoiseOutcome, NoiseSetup, NoiseSource, SensitivityRow,
-    SENSITIVITY_OFFSETS_MM, SENSITIVITY_PAD_FACTORS,
+    filter_name, lwa_slope, noise_sources, noise_sweep, noise_sweep_steps, sensitivity,
+    slope_per_decade, speed_curve, DefectRun, NoiseBand, NoiseComponentRow, NoiseOutcome, NoiseRow,
+    NoiseSetup, NoiseSource, NoiseSweepRow, SensitivityRow, SENSITIVITY_OFFSETS_MM,
+    SENSITIVITY_PAD_FACTORS,
 };
-pub use noise_rows::{NoiseComponentRow, NoiseRow, NoiseSweepRow};
 pub use outcome::{
     largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
     OVERALL_BAND_RANGE_HZ,

@@ -3,9 +3,9 @@
 //! cell the shortest round-trip form of its number, empty where the level is −∞ (no input in
 //! the band).
 
+use super::{NoiseBand, NoiseOutcome, SensitivityRow};
 use crate::noise::SoundPowerLevels;
 use crate::spectrum::{level_db, Reference};
-use crate::study::{NoiseBand, NoiseOutcome, SensitivityRow};
 
 /// A level as a cell: empty where it is not finite.
 fn db(mean_square: f64, reference: Reference) -> String {
@@ -109,13 +109,12 @@ impl NoiseComponentRow {
     pub fn cells(outcome: &NoiseOutcome, band: &NoiseBand) -> Vec<String> {
         let r = &band.response;
         let velocity = |v: f64| db(v, Reference::Velocity);
-        let filtered = band.roughness * 10f64.powf(band.contact_filter_db / 10.0);
         let mut cells = case_cells(outcome);
         cells.extend([
             band.band.nominal.to_string(),
             db(band.roughness, Reference::Displacement),
-            number(band.contact_filter_db),
-            db(filtered, Reference::Displacement),
+            number(band.contact_filter_db()),
+            db(band.filtered, Reference::Displacement),
             db(r.force[0], Reference::Force),
             db(r.force[1], Reference::Force),
             velocity(r.wheel_velocity[0]),
@@ -123,7 +122,7 @@ impl NoiseComponentRow {
             velocity(r.rail_velocity[0]),
             velocity(r.rail_velocity[1]),
             velocity(r.sleeper_velocity),
-            outcome.input_name().to_string(),
+            outcome.input.clone(),
         ]);
         cells
     }
@@ -169,7 +168,7 @@ impl NoiseSweepRow {
             ]),
             None => cells.extend([String::new(), String::new()]),
         }
-        cells.push(outcome.input_name().to_string());
+        cells.push(outcome.input.clone());
         cells
     }
 }
