@@ -6,9 +6,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::scenario::{keyed, Checker};
+use crate::scenario::{keyed, Checker, TrackSpec};
 use crate::track::{
-    ContactPoint, LateralParameters, TrackParameters, UIC60_HEAD_ABOVE_SHEAR_CENTRE,
+    ContactPoint, CoupledTrack, LateralParameters, TrackParameters, UIC60_HEAD_ABOVE_SHEAR_CENTRE,
 };
 use crate::units::{CM4, MM};
 
@@ -184,5 +184,49 @@ impl LateralTrackSpec {
                 .contact_height_mm
                 .map_or(UIC60_HEAD_ABOVE_SHEAR_CENTRE, |h| h * MM),
         }
+    }
+}
+
+impl TrackSpec {
+    /// The `[track.lateral]` table, if any.
+    pub fn lateral(&self) -> Option<&LateralTrackSpec> {
+        match self {
+            TrackSpec::WuThompson2002 { lateral } | TrackSpec::Rational { lateral, .. } => {
+                lateral.as_ref()
+            }
+            TrackSpec::Table1(t) => t.lateral.as_ref(),
+            TrackSpec::Continuous(t) => t.lateral.as_ref(),
+        }
+    }
+
+    /// The track in three directions for the noise stage: this table's physical track, or
+    /// Table 1's for the rational models (a receptance alone has no waves to radiate), with
+    /// `[track.lateral]` beside it.
+    ///
+    /// # Errors
+    /// Invalid values, named by their key, with the table.
+    pub fn coupled_track(&self) -> Result<CoupledTrack> {
+        let vertical = match self {
+            TrackSpec::WuThompson2002 { .. } | TrackSpec::Rational { .. } => {
+                TrackParameters::table_1()
+            }
+            TrackSpec::Table1(t) => t.physical(),
+            TrackSpec::Continuous(t) => t.physical(),
+        };
+        vertical
+            .validate()
+            .map_err(|e| keyed(TABLE, e).within(TABLE))?;
+        let lateral = self
+            .lateral()
+            .cloned()
+            .unwrap_or_default()
+            .parameters(&vertical)
+            .map_err(|e| e.within("[track.lateral]"))?;
+        Ok(CoupledTrack { vertical, lateral })
+    }
+
+    /// Where the contact sits on the rail head (`[track.lateral]`).
+    pub fn contact_point(&self) -> ContactPoint {
+        self.lateral().cloned().unwrap_or_default().contact_point()
     }
 }

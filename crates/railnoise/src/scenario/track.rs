@@ -12,8 +12,8 @@ use crate::error::{Error, Result};
 use crate::interaction::MAX_TRACK_ORDER;
 use crate::scenario::{keyed, Checker};
 use crate::track::{
-    fit_track, BeamTheory, ContactPoint, CoupledTrack, FitBand, FitCriterion, FitOptions,
-    Foundation, RationalFit, RationalReceptance, TrackParameters, TrackStateSpace,
+    fit_track, BeamTheory, FitBand, FitCriterion, FitOptions, Foundation, RationalFit,
+    RationalReceptance, TrackParameters, TrackStateSpace,
 };
 use crate::units::count_error;
 
@@ -266,48 +266,6 @@ impl TrackSpec {
         }
     }
 
-    /// The `[track.lateral]` table, if any.
-    pub fn lateral(&self) -> Option<&LateralTrackSpec> {
-        match self {
-            TrackSpec::WuThompson2002 { lateral } | TrackSpec::Rational { lateral, .. } => {
-                lateral.as_ref()
-            }
-            TrackSpec::Table1(t) => t.lateral.as_ref(),
-            TrackSpec::Continuous(t) => t.lateral.as_ref(),
-        }
-    }
-
-    /// The track in three directions for the noise stage: this table's physical track, or
-    /// Table 1's for the rational models (a receptance alone has no waves to radiate), with
-    /// `[track.lateral]` beside it.
-    ///
-    /// # Errors
-    /// Invalid values, named by their key, with the table.
-    pub fn coupled_track(&self) -> Result<CoupledTrack> {
-        let vertical = match self {
-            TrackSpec::WuThompson2002 { .. } | TrackSpec::Rational { .. } => {
-                TrackParameters::table_1()
-            }
-            TrackSpec::Table1(t) => t.physical(),
-            TrackSpec::Continuous(t) => t.physical(),
-        };
-        vertical
-            .validate()
-            .map_err(|e| keyed(TABLE, e).within(TABLE))?;
-        let lateral = self
-            .lateral()
-            .cloned()
-            .unwrap_or_default()
-            .parameters(&vertical)
-            .map_err(|e| e.within("[track.lateral]"))?;
-        Ok(CoupledTrack { vertical, lateral })
-    }
-
-    /// Where the contact sits on the rail head (`[track.lateral]`).
-    pub fn contact_point(&self) -> ContactPoint {
-        self.lateral().cloned().unwrap_or_default().contact_point()
-    }
-
     /// Checks every physical key against its range (`[track.lateral]` is checked on its own,
     /// [`LateralTrackSpec::check`]).
     ///
@@ -413,7 +371,7 @@ impl Table1Track {
     }
 
     /// Table 1 with the given keys in place, in SI.
-    fn physical(&self) -> TrackParameters {
+    pub(super) fn physical(&self) -> TrackParameters {
         let base = TrackParameters::table_1();
         TrackParameters {
             rail_youngs_modulus: self
@@ -518,7 +476,7 @@ impl ContinuousTrack {
     }
 
     /// The given track, in SI.
-    fn physical(&self) -> TrackParameters {
+    pub(super) fn physical(&self) -> TrackParameters {
         TrackParameters {
             rail_youngs_modulus: self.rail_youngs_modulus_gpa * 1e9,
             rail_shear_modulus: self.rail_shear_modulus_gpa * 1e9,
