@@ -6,7 +6,7 @@ use std::path::Path;
 
 use anyhow::Result;
 use railnoise::cnossos::bands::{a_weighted_total, nominal_wavelength};
-use railnoise::cnossos::{vehicle_with_flats, FlatImpact, FREQUENCIES_HZ};
+use railnoise::cnossos::{vehicle_with_flats, FlatImpact, FREQUENCIES_HZ, SHORTEST_BAND};
 use railnoise::scenario::{CnossosSpec, NOISE_FIG20_SCENARIO};
 use railnoise::spectrum::Band;
 use railnoise::study::sweep;
@@ -17,13 +17,16 @@ use crate::noise::csv_table;
 use crate::output::Outputs;
 use crate::say;
 
-/// Shortest wavelength of the directive's grid, the lower edge of its 0.8 mm band [m].
-const SHORTEST_WAVELENGTH: f64 = 0.794e-3 * 0.891;
+/// Shortest wavelength of the directive's grid, the lower edge of its 0.8 mm band
+/// (10^{j/10} mm × 10^{−1/20}) [m].
+fn shortest_wavelength() -> f64 {
+    1e-3 * 10f64.powf(f64::from(SHORTEST_BAND) / 10.0 - 0.05)
+}
 
 /// The bands 10 Hz up to the one holding V/λ_min at the highest speed: the run must resolve
 /// every wavelength band of the grid.
 fn bands_for(highest_speed: f64) -> Vec<Band> {
-    let needed = highest_speed / SHORTEST_WAVELENGTH;
+    let needed = highest_speed / shortest_wavelength();
     let top = (10.0 * (needed / 1000.0).log10()).ceil() as i32 + 1;
     (-10..=top.min(23)).map(Band::from_index).collect()
 }

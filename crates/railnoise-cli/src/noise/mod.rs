@@ -323,14 +323,9 @@ fn cnossos_beside(
     spec: &railnoise::scenario::CnossosSpec,
     speeds: &[f64],
 ) -> railnoise::Result<CnossosBeside> {
-    use railnoise::cnossos::{vehicle_power, Operation, FREQUENCIES_HZ};
+    use railnoise::cnossos::{rolling_emission, FREQUENCIES_HZ};
     let vehicle = spec.vehicle()?;
     let track = spec.track()?;
-    let welded = railnoise::cnossos::Track {
-        impact: None,
-        ..track.clone()
-    };
-    let energy = |l: f64| 10f64.powf(l / 10.0);
     let cell = |l: f64| {
         if l.is_finite() {
             l.to_string()
@@ -338,36 +333,25 @@ fn cnossos_beside(
             String::new()
         }
     };
-    // One wheel and one rail of the 2 N_a of a vehicle.
-    let share = 10.0 * (2.0 * f64::from(vehicle.axles)).log10();
     let (mut rows, mut curves) = (Vec::new(), Vec::new());
     for &speed_kmh in speeds {
-        let operation = Operation::Constant {
-            speed: speed_kmh / 3.6,
-            flow: 1.0,
-        };
-        let power = vehicle_power(&vehicle, &track, &operation, spec.coefficients())?;
-        let smooth = vehicle_power(&vehicle, &welded, &operation, spec.coefficients())?;
-        let mut per_wheel = Vec::new();
+        let e = rolling_emission(&vehicle, &track, speed_kmh / 3.6, spec.coefficients())?;
         for (i, band) in FREQUENCIES_HZ.iter().enumerate() {
-            let total = 10.0 * (energy(power.rolling[i]) + energy(power.bridge[i])).log10();
-            let joints = (energy(power.rolling[i]) - energy(smooth.rolling[i])).max(0.0);
-            per_wheel.push(total - share);
             rows.push(vec![
                 band.to_string(),
-                cell(power.track[i]),
-                cell(power.vehicle[i]),
-                cell(10.0 * joints.log10()),
-                cell(total),
+                cell(e.track[i]),
+                cell(e.vehicle[i]),
+                cell(e.impact[i]),
+                cell(e.total[i]),
                 speed_kmh.to_string(),
-                cell(total - share),
+                cell(e.per_wheel_and_rail[i]),
             ]);
         }
         curves.push(railnoise_plot::ReferenceCurve {
             label: format!("CNOSSOS-EU per wheel and rail ({} axles)", vehicle.axles),
             speed_kmh,
             bands_hz: FREQUENCIES_HZ.to_vec(),
-            levels_db: per_wheel,
+            levels_db: e.per_wheel_and_rail.to_vec(),
         });
     }
     Ok(CnossosBeside { rows, curves })

@@ -21,7 +21,7 @@
 use serde::Serialize;
 
 use crate::cnossos::bands::{energy, level, BandLevels, WavelengthTable};
-use crate::cnossos::{vehicle_power, Coefficients, Impact, Operation, Track, Vehicle};
+use crate::cnossos::{rolling_emission, Coefficients, Impact, Track, Vehicle};
 use crate::error::Result;
 use crate::roughness::RoughnessSpectrum;
 use crate::spectrum::LineSpectrum;
@@ -122,12 +122,8 @@ pub fn vehicle_with_flats(
     speed: f64,
     coefficients: Coefficients,
 ) -> Result<FlatVehicle> {
-    let operation = Operation::Constant { speed, flow: 1.0 };
-    let rolling = |v: &Vehicle, t: &Track| -> Result<BandLevels> {
-        let p = vehicle_power(v, t, &operation, coefficients)?;
-        Ok(std::array::from_fn(|i| {
-            level(energy(p.rolling[i]) + energy(p.bridge[i]))
-        }))
+    let rolling = |v: &Vehicle, t: &Track| {
+        Ok::<_, crate::Error>(rolling_emission(v, t, speed, coefficients)?.total)
     };
     let without = rolling(vehicle, track)?;
     // The flats alone: no rail or wheel roughness, no joints, the flats as the impact; the

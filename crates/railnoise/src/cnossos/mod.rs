@@ -27,6 +27,7 @@ pub mod cases;
 pub mod directivity;
 mod flat;
 mod line;
+mod rolling;
 mod sources;
 pub mod tables;
 
@@ -36,6 +37,7 @@ pub use bands::{WavelengthTable, BANDS, FREQUENCIES_HZ, OCTAVES, OCTAVE_FREQUENC
 pub use directivity::{Angles, VerticalDirectivity};
 pub use flat::{vehicle_with_flats, FlatImpact, FlatVehicle, LONGEST_BAND, SHORTEST_BAND};
 pub use line::{directional_power, line_emission, Flow, LineEmission};
+pub use rolling::{rolling_emission, RollingEmission};
 pub use sources::{
     squeal_excess_db, vehicle_power, Aerodynamic, Bridge, Impact, Operation, Track, Traction,
     Vehicle, VehiclePower, AERODYNAMIC_THRESHOLD_SPEED, REFERENCE_JOINT_DENSITY,
