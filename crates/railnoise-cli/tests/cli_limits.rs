@@ -173,7 +173,7 @@ fn until_periodic_is_bounded_by_its_most_revolutions() {
 
 #[test]
 fn a_raised_limit_lets_a_refused_run_through() {
-    // Six revolutions of the reference (24 307 steps each) exceed a limit of 100 000 steps
+    // Six revolutions of the reference (24 500 steps each) exceed a limit of 100 000 steps
     // and fit in one of 200 000.
     let dir = tempfile::tempdir().unwrap();
     let lines = |max_steps: u64| format!("revolutions = 6\nmax_steps = {max_steps}");

@@ -260,12 +260,31 @@ impl WheelTrajectory {
         points
     }
 
+    /// The jump of dx₀/dz₀ across rolled distance s [-]: the slope just after it minus just
+    /// before (zero where x₀ is smooth).
+    pub fn slope_jump_at(&self, s: f64) -> f64 {
+        // One-sided slopes a hair either side. Each piece of a defect is smooth, so they differ
+        // from the limits by its curvature (of the order of 1/r) times the hair: 1e-8 of a
+        // flat's slope jump.
+        let hair = 1e-9 * self.circumference;
+        self.at_within_revolution(s + hair).1 - self.at_within_revolution(s - hair).1
+    }
+
     /// Rolled distance at which the last defect ends, within the first revolution [m].
     pub fn end_of_defects(&self) -> f64 {
         self.defects
             .iter()
             .map(|p| p.position + p.defect.extent().1)
             .fold(0.0, f64::max)
+    }
+
+    /// Whether x₀ is zero from [`WheelTrajectory::end_of_defects`] to the end of the
+    /// revolution: no defect reaches back before rolled distance 0, to reappear at the end.
+    pub fn quiet_after_defects(&self) -> bool {
+        self.defects
+            .iter()
+            .all(|p| p.position + p.defect.extent().0 >= 0.0)
+            && self.end_of_defects() <= self.circumference
     }
 
     fn check_overlaps(&self) -> Result<()> {

@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::spectrum::SlopeJump;
+
 /// Samples at the integration steps over one revolution, t from 0 (the start of the first
 /// defect) to T − h, so that the record is one period for a discrete Fourier transform.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -20,6 +22,41 @@ pub struct TimeHistory {
     pub trajectory: Vec<f64>,
     /// Gap between wheel and rail [m]: −δ, positive when apart, negative in compression.
     pub gap: Vec<f64>,
+    /// The kinks of x₀ the revolution crossed (the ends and middle of a flat), with the slope
+    /// jumps they make in x₀ and in the contact force, for spectra that are exact across them
+    /// ([`crate::spectrum::SlopeJump`]).
+    #[serde(default)]
+    pub kinks: Vec<InputKink>,
+}
+
+/// A kink of the input x₀ at a time of the history, and the jumps of the rates it makes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct InputKink {
+    /// Time of the kink [s].
+    pub time: f64,
+    /// Jump of ẋ₀ across it [m/s].
+    pub trajectory_jump: f64,
+    /// Jump of the contact force's rate across it [N/s]: −k_t times the jump of ẋ₀, with the
+    /// contact's tangent stiffness k_t there (zero out of contact).
+    pub force_jump: f64,
+}
+
+impl InputKink {
+    /// The jump of x₀'s rate, for its spectrum.
+    pub fn of_trajectory(&self) -> SlopeJump {
+        SlopeJump {
+            time: self.time,
+            jump: self.trajectory_jump,
+        }
+    }
+
+    /// The jump of the contact force's rate, for its spectrum.
+    pub fn of_force(&self) -> SlopeJump {
+        SlopeJump {
+            time: self.time,
+            jump: self.force_jump,
+        }
+    }
 }
 
 impl TimeHistory {
@@ -32,6 +69,7 @@ impl TimeHistory {
             rail_displacement: Vec::with_capacity(samples),
             trajectory: Vec::with_capacity(samples),
             gap: Vec::with_capacity(samples),
+            kinks: Vec::new(),
         }
     }
 

@@ -19,15 +19,20 @@ mod settle;
 mod simulate;
 mod summary;
 mod system;
+mod tail;
 mod time_step;
 mod work;
 
 pub use coupled::{ContactReceptances, CoupledResponse, Receptance2};
-pub use history::TimeHistory;
+pub use history::{InputKink, TimeHistory};
 pub use linear::{LinearInteraction, LinearResponse, Receptances};
-pub use settle::{LINEAR_TAIL_FRACTION, SETTLED_FORCE_FRACTION};
+pub use settle::{CLOSED_FORM_TAIL_FRACTION, LINEAR_TAIL_FRACTION, SETTLED_FORCE_FRACTION};
 pub use simulate::{simulate, ImpactResponse, Revolutions, SimulationOptions, Simulator};
 pub use summary::{ContactLoss, Impact, ImpactSummary};
 pub use system::{CoupledSystem, MAX_TRACK_ORDER};
+pub use tail::SettledTail;
 pub use time_step::{automatic_time_step, stability_limit, StabilityLimit, STEP_PER_INVERSE_OMEGA};
-pub use work::{WorkEstimate, DEFAULT_MAX_STEPS, MAX_STEPS_CEILING, MIN_STEPS_PER_REVOLUTION};
+pub use work::{
+    fft_friendly_count, WorkEstimate, DEFAULT_MAX_STEPS, MAX_STEPS_CEILING,
+    MIN_STEPS_PER_REVOLUTION,
+};

@@ -14,6 +14,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use crate::interaction::kernel::MAX_STATES;
+use crate::interaction::tail::{rk4_amplification, SettledTail};
 use crate::interaction::CoupledSystem;
 
 /// A run may always stop once the force can no longer stray from W by this fraction of W.
@@ -22,14 +23,24 @@ pub const SETTLED_FORCE_FRACTION: f64 = 1e-6;
 /// Largest bound, as a fraction of W, at which the linearised tail is trusted.
 pub const LINEAR_TAIL_FRACTION: f64 = 0.05;
 
+/// Largest bound, as a fraction of W, at which a run's force is continued in closed form
+/// ([`SettledTail`]). The Hertz spring's second-order term is ΔF/(6W) of a deviation ΔF, so
+/// at 1e-3 W the tail's force is exact to 1.7e-4 of itself and its part of any band's mean
+/// square to 3.3e-4: 0.0015 dB were the tail a band's whole content.
+pub const CLOSED_FORM_TAIL_FRACTION: f64 = 1e-3;
+
 /// The modal bound on the future contact-force deviation.
 #[derive(Debug, Clone)]
 pub(crate) struct SettleBound {
     equilibrium: Vec<f64>,
     /// Rows of U⁻¹: modal amplitude i is `left[i] · e`.
     left: Vec<Vec<Complex64>>,
+    /// k_H C_δ uᵢ for each mode: the force of a unit modal amplitude.
+    force: Vec<Complex64>,
     /// |k_H C_δ uᵢ| for each mode.
     weight: Vec<f64>,
+    /// The modes' rates λᵢ [1/s].
+    rates: Vec<Complex64>,
     /// The static load W [N].
     load: f64,
 }
@@ -56,21 +67,24 @@ impl SettleBound {
         }
         let n = system.mass_count();
         let k_contact = system.contact_stiffness(system.static_load);
-        let weight = (0..len)
+        let force: Vec<Complex64> = (0..len)
             .map(|i| {
                 let rail: Complex64 = (0..system.track.order())
                     .map(|j| u[(2 * n + j, i)] * system.track.c()[j])
                     .sum();
-                (k_contact * (u[(n - 1, i)] - rail)).norm()
+                k_contact * (u[(n - 1, i)] - rail)
             })
             .collect();
+        let weight = force.iter().map(|f| f.norm()).collect();
         let left = (0..len)
             .map(|i| (0..len).map(|j| inverse[(i, j)]).collect())
             .collect();
         Some(SettleBound {
             equilibrium: equilibrium.to_vec(),
             left,
+            force,
             weight,
+            rates: eigen.S().column_vector().iter().copied().collect(),
             load: system.static_load,
         })
     }
@@ -78,27 +92,54 @@ impl SettleBound {
     /// Whether, from state y on, the contact force can no longer exceed `peak` [N] nor fall
     /// below `minimum` [N].
     pub(crate) fn settled(&self, y: &[f64], peak: f64, minimum: f64) -> bool {
+        self.settled_within(y, peak, minimum, LINEAR_TAIL_FRACTION)
+    }
+
+    /// As [`SettleBound::settled`], with the bound also below `linear_fraction` of W.
+    fn settled_within(&self, y: &[f64], peak: f64, minimum: f64, linear_fraction: f64) -> bool {
         let load = self.load;
         let margin = (0.5 * (peak - load))
             .min(0.5 * (load - minimum))
-            .min(LINEAR_TAIL_FRACTION * load);
+            .min(linear_fraction * load);
+        let bound: f64 = self
+            .amplitudes(y)
+            .iter()
+            .zip(&self.weight)
+            .map(|(eta, w)| w * eta.norm())
+            .sum();
+        bound < (SETTLED_FORCE_FRACTION * load).max(margin)
+    }
+
+    /// The closed-form rest of a revolution of `samples` steps of `step` [s] from sample
+    /// `start` at state y, if from y on the force can change neither `peak` nor `minimum` [N]
+    /// and is linear to [`CLOSED_FORM_TAIL_FRACTION`].
+    pub(crate) fn tail(
+        &self,
+        y: &[f64],
+        peak: f64,
+        minimum: f64,
+        start: usize,
+        samples: usize,
+        step: f64,
+    ) -> Option<SettledTail> {
+        if !self.settled_within(y, peak, minimum, CLOSED_FORM_TAIL_FRACTION) {
+            return None;
+        }
+        let modes = (self.amplitudes(y).iter().zip(&self.force).zip(&self.rates))
+            .map(|((eta, force), rate)| (force * eta, rk4_amplification(*rate, step)))
+            .collect();
+        Some(SettledTail::new(start, samples, self.load, modes))
+    }
+
+    /// The modal amplitudes η = U⁻¹ (y − y_static).
+    fn amplitudes(&self, y: &[f64]) -> Vec<Complex64> {
         let mut deviation = [0.0; MAX_STATES];
         for (i, e) in self.equilibrium.iter().enumerate() {
             deviation[i] = y[i] - e;
         }
-        let bound: f64 = self
-            .left
+        self.left
             .iter()
-            .zip(&self.weight)
-            .map(|(row, w)| {
-                w * row
-                    .iter()
-                    .zip(&deviation)
-                    .map(|(l, d)| l * d)
-                    .sum::<Complex64>()
-                    .norm()
-            })
-            .sum();
-        bound < (SETTLED_FORCE_FRACTION * load).max(margin)
+            .map(|row| row.iter().zip(&deviation).map(|(l, d)| l * d).sum())
+            .collect()
     }
 }

@@ -16,11 +16,14 @@ use crate::interaction::kernel::{
 };
 use crate::interaction::monitor::{ContactSample, ImpactMonitor};
 use crate::interaction::settle::SettleBound;
+use crate::interaction::tail::SettledTail;
 use crate::interaction::work::check_limit;
 use crate::interaction::CoupledSystem;
 use crate::interaction::ImpactSummary;
-use crate::interaction::TimeHistory;
-use crate::interaction::{automatic_time_step, stability_limit, WorkEstimate, DEFAULT_MAX_STEPS};
+use crate::interaction::{
+    automatic_time_step, fft_friendly_count, stability_limit, WorkEstimate, DEFAULT_MAX_STEPS,
+};
+use crate::interaction::{InputKink, TimeHistory};
 use crate::units::{require_positive, Unit};
 
 /// Steps between two checks of whether the response has settled.
@@ -56,6 +59,12 @@ pub struct SimulationOptions {
     /// Without a history and for a single revolution, stop once the response has died away
     /// after the last defect (see [`crate::interaction::settle`]); the summary is unchanged.
     pub stop_when_settled: bool,
+    /// With a history and for a single revolution, stop once the response has died down to
+    /// a linear free decay after the last defect, and give the rest of the revolution's
+    /// contact force in closed form ([`ImpactResponse::tail`]): the history then ends where
+    /// the tail starts. For the spectra of a sweep, which need no more than the force and x₀.
+    #[serde(default)]
+    pub closed_form_tail: bool,
     /// Largest automatic step [s]: the spectra of a history resolve frequencies up to half
     /// its sampling rate, so a run whose spectra are wanted up to f needs h ≤ 1/(2f) however
     /// soft the system. `None`: the automatic step alone. A user step is not changed.
@@ -75,6 +84,7 @@ impl Default for SimulationOptions {
             revolutions: Revolutions::Count(1),
             record_history: true,
             stop_when_settled: false,
+            closed_form_tail: false,
             max_automatic_step: None,
             max_steps: DEFAULT_MAX_STEPS,
         }
@@ -109,6 +119,10 @@ pub struct ImpactResponse {
     pub periodic_change: f64,
     /// RK4 steps taken in all.
     pub steps: usize,
+    /// The closed-form rest of the revolution's contact force after the recorded history,
+    /// with [`SimulationOptions::closed_form_tail`] once the response has settled; the
+    /// history's x₀ is zero from there on.
+    pub tail: Option<SettledTail>,
 }
 
 /// A coupled system prepared for runs at any speed and over any defects.
@@ -148,7 +162,8 @@ impl Simulator {
             }
         };
         let equilibrium = system.static_state()?;
-        let settle = (options.stop_when_settled && !options.record_history)
+        let settle = ((options.stop_when_settled && !options.record_history)
+            || (options.closed_form_tail && options.record_history))
             .then(|| SettleBound::new(&system, &equilibrium))
             .flatten();
         Ok(Simulator {
@@ -160,15 +175,21 @@ impl Simulator {
         })
     }
 
-    /// The work of a run whose revolution lasts `period` [s].
+    /// The work of a run whose revolution lasts `period` [s]; with the automatic step, a
+    /// revolution takes the next [FFT-friendly](crate::interaction::fft_friendly_count) count
+    /// of steps.
     pub fn work(&self, period: f64) -> WorkEstimate {
-        WorkEstimate::new(
+        let mut work = WorkEstimate::new(
             period,
             self.target_step,
             revolution_count(&self.options.revolutions),
             self.system.state_len(),
             self.options.record_history,
-        )
+        );
+        if self.options.time_step.is_none() {
+            work.steps_per_revolution = fft_friendly_count(work.steps_per_revolution);
+        }
+        work
     }
 
     /// The system being run.
@@ -287,6 +308,8 @@ struct Revolution<S: Shape> {
     history: Option<TimeHistory>,
     /// Largest deviation of each state from equilibrium during the revolution.
     range: S::State,
+    /// The closed-form rest of the revolution, if the run stopped for it.
+    tail: Option<SettledTail>,
 }
 
 impl<'a, S: Shape, L: Law> Run<'a, S, L> {
@@ -314,7 +337,8 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             Revolutions::Count(_) => None,
             Revolutions::UntilPeriodic { tolerance, .. } => Some(tolerance),
         };
-        let settle = if count == 1 {
+        // A defect that wraps round to the end of the revolution leaves no quiet end to stop in.
+        let settle = if count == 1 && self.trajectory.quiet_after_defects() {
             self.simulator.settle.as_ref()
         } else {
             None
@@ -328,6 +352,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             let record = options.record_history && (last || tolerance.is_some());
             let start = y;
             let outcome = self.revolution(&mut y, record, track_range, settle)?;
+            let tail = outcome.tail;
             let change = relative_change(
                 start.as_ref(),
                 y.as_ref(),
@@ -350,6 +375,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
                     revolutions: revolution + 1,
                     periodic_change: if track_range { change } else { f64::NAN },
                     steps: self.steps,
+                    tail,
                 });
             }
         }
@@ -371,6 +397,8 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         let mut range = self.kernel.zero();
         let mut rate = self.kernel.zero();
         let settle_after = self.trajectory.end_of_defects() / self.grid.speed;
+        let closed_form = record && self.simulator.options.closed_form_tail;
+        let mut tail = None;
         let mut next_break = 0;
         let mut input = self.input(0.0);
         for k in 0..=n {
@@ -387,29 +415,36 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             if k == n {
                 break;
             }
+            let checked =
+                t > settle_after && k % SETTLE_CHECK_INTERVAL == 0 && contact.compression > 0.0;
+            if let (Some(bound), true, true) = (settle, closed_form, checked) {
+                let (peak, minimum) = monitor.extremes();
+                tail = bound.tail(&y.as_ref()[..self.kernel.len()], peak, minimum, k, n, h);
+                if tail.is_some() {
+                    break;
+                }
+            }
             if let Some(history) = history.as_mut() {
                 record_sample(history, t, &contact, input.0);
             }
             if track_range {
                 self.widen(&mut range, y);
             }
-            if let Some(bound) = settle {
+            if let (Some(bound), false, true) = (settle, closed_form, checked) {
                 let (peak, minimum) = monitor.extremes();
-                if t > settle_after
-                    && k % SETTLE_CHECK_INTERVAL == 0
-                    && contact.compression > 0.0
-                    && bound.settled(&y.as_ref()[..self.kernel.len()], peak, minimum)
-                {
+                if bound.settled(&y.as_ref()[..self.kernel.len()], peak, minimum) {
                     break;
                 }
             }
-            input = self.advance(y, &rate, t, &mut next_break);
+            let kinks = history.as_mut().map(|h| &mut h.kinks);
+            input = self.advance(y, &rate, contact.stiffness, t, &mut next_break, kinks);
             self.steps += 1;
         }
         Ok(Revolution {
             summary: monitor.finish(),
             history,
             range,
+            tail,
         })
     }
 
@@ -445,15 +480,18 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         }
     }
 
-    /// One output step from t, split at any kink of the input inside it. Returns the input at
-    /// the end of the step.
+    /// One output step from t, split at any kink of the input inside it; each kink crossed
+    /// (or met at t, where the contact's tangent stiffness is `stiffness`) is noted in
+    /// `kinks`. Returns the input at the end of the step.
     #[inline(always)]
     fn advance(
         &self,
         y: &mut S::State,
         rate: &S::State,
+        stiffness: f64,
         t: f64,
         next_break: &mut usize,
+        mut kinks: Option<&mut Vec<InputKink>>,
     ) -> (f64, f64) {
         let h = self.grid.step;
         let end = t + h;
@@ -462,6 +500,9 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         while let Some(&distance) = self.breakpoints.get(*next_break) {
             let kink = distance / self.grid.speed;
             if kink <= from + 1e-9 * h {
+                if let (Some(kinks), true) = (kinks.as_deref_mut(), kink >= from - 1e-9 * h) {
+                    kinks.push(self.kink(distance, from, stiffness));
+                }
                 *next_break += 1;
                 continue;
             }
@@ -471,11 +512,26 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, kink - from);
             from = kink;
             let mut fresh = self.kernel.zero();
-            self.kernel.derivative(y, self.input(from).0, &mut fresh);
+            let contact = self.kernel.derivative(y, self.input(from).0, &mut fresh);
+            if let Some(kinks) = kinks.as_deref_mut() {
+                kinks.push(self.kink(distance, from, contact.stiffness));
+            }
             split_rate = Some(fresh);
             *next_break += 1;
         }
         self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, end - from)
+    }
+
+    /// The kink of x₀ at rolled distance s, met at time t with the contact's tangent stiffness
+    /// there: the jump of ẋ₀ makes one of −k_t ẋ₀ in the force's rate (the state's rates are
+    /// continuous).
+    fn kink(&self, distance: f64, time: f64, stiffness: f64) -> InputKink {
+        let trajectory_jump = self.trajectory.slope_jump_at(distance) * self.grid.speed;
+        InputKink {
+            time,
+            trajectory_jump,
+            force_jump: -stiffness * trajectory_jump,
+        }
     }
 
     #[inline(always)]

@@ -1,6 +1,7 @@
 //! The work of a run, estimated before anything is allocated or integrated.
 //!
-//! A run takes ⌈T/h⌉ RK4 steps a revolution over its revolutions, each step costing in
+//! A run takes ⌈T/h⌉ RK4 steps a revolution over its revolutions (with the automatic step, the
+//! next [FFT-friendly](fft_friendly_count) count), each step costing in
 //! proportion to the states, and holds the history of one revolution at a time (seven
 //! arrays of f64). A very slow speed, a very short step or a very stiff part makes these
 //! counts astronomically large; they are counted in f64, so that none overflows, and refused
@@ -15,7 +16,7 @@ use crate::units::Unit;
 /// 20 million steps take about 1.3 s of CPU for the reference case (8 states, about 63 ns a
 /// step measured, history included) and some seconds for the largest systems, and a history
 /// kept of that many steps holds 20 × 10⁶ × 56 B = 1.12 GB: as much as a run on an ordinary
-/// machine should take without being asked. The reference run takes 24 307 steps, and one
+/// machine should take without being asked. The reference run takes 24 500 steps, and one
 /// revolution at the lowest plausible speed (1 km/h) with its automatic step about 2 million.
 pub const DEFAULT_MAX_STEPS: u64 = 20_000_000;
 
@@ -102,6 +103,35 @@ impl WorkEstimate {
     }
 }
 
+/// The least even count ≥ `n` with no prime factor above 7, for counts a history may hold
+/// (larger or non-finite counts are returned as they are, for the limit to refuse).
+///
+/// The spectra of a revolution are a discrete Fourier transform of its N samples. Of an N with
+/// a large prime factor, the transform (Bluestein's) and its planning cost several times that
+/// of a 7-smooth N, and more than the integration itself: so a revolution at the automatic
+/// step is cut into the next such count of steps (a step the user gave is kept as asked). They lie within about 1 % of each other at the counts of a revolution
+/// (10⁴–10⁶), so the step shrinks by about that much, and a run's error with it.
+pub fn fft_friendly_count(n: f64) -> f64 {
+    if !(n.is_finite() && n >= 1.0 && n <= MAX_STEPS_CEILING as f64) {
+        return n;
+    }
+    let mut count = n as u64;
+    count += count % 2;
+    while !is_seven_smooth(count) {
+        count += 2;
+    }
+    count as f64
+}
+
+fn is_seven_smooth(mut n: u64) -> bool {
+    for p in [2, 3, 5, 7] {
+        while n.is_multiple_of(p) {
+            n /= p;
+        }
+    }
+    n == 1
+}
+
 /// Checks a limit of steps: at least one, and one a history could hold.
 ///
 /// # Errors
@@ -123,6 +153,26 @@ pub(crate) fn check_limit(limit: u64) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn counts_are_even_seven_smooth_and_close() {
+        assert_eq!(fft_friendly_count(64.0), 64.0);
+        assert_eq!(fft_friendly_count(24_307.0), 24_500.0);
+        assert_eq!(fft_friendly_count(f64::INFINITY), f64::INFINITY);
+        for n in (1_000..1_000_000).step_by(997) {
+            let count = fft_friendly_count(n as f64);
+            assert!(
+                is_seven_smooth(count as u64) && (count as u64).is_multiple_of(2),
+                "{n}"
+            );
+            // The widest gap between even 7-smooth counts in this range is 2.0 % (at the
+            // smallest counts): a rounding up by more would be a wrong search.
+            assert!(
+                count >= n as f64 && count <= 1.021 * n as f64,
+                "{n} -> {count}"
+            );
+        }
+    }
 
     #[test]
     fn a_one_second_revolution_at_five_microseconds_is_200_000_steps() {

@@ -3,8 +3,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::interaction::{LinearInteraction, TimeHistory};
-use crate::spectrum::{level_db, Band, BandLevel, LineSpectrum, Reference};
+use num_complex::Complex64;
+
+use crate::interaction::{InputKink, LinearInteraction, SettledTail, TimeHistory};
+use crate::spectrum::{level_db, Band, BandLevel, LineSpectrum, Reference, SlopeJump};
 use crate::units::{require_positive, Unit};
 
 /// The equivalent roughness of a contact-force spectrum [N → m], eq. (10):
@@ -112,17 +114,49 @@ impl ImpactSpectra {
         interaction: &LinearInteraction,
         bands: &[Band],
     ) -> Result<Self> {
+        Self::with_tail(history, None, speed, wheel_radius, interaction, bands)
+    }
+
+    /// As [`ImpactSpectra::new`], for a history that ends where a [`SettledTail`] of the
+    /// contact force takes over (x₀ is zero there); `None` for a whole revolution.
+    ///
+    /// # Errors
+    /// As for [`ImpactSpectra::new`].
+    pub fn with_tail(
+        history: &TimeHistory,
+        tail: Option<&SettledTail>,
+        speed: f64,
+        wheel_radius: f64,
+        interaction: &LinearInteraction,
+        bands: &[Band],
+    ) -> Result<Self> {
         require_positive("speed", speed, Unit::M_PER_S)?;
         require_positive("wheel radius", wheel_radius, Unit::M)?;
         let period = std::f64::consts::TAU * wheel_radius / speed;
         let limit = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
-        let spectrum = |samples: &[f64]| -> Result<LineSpectrum> {
-            let full = LineSpectrum::from_periodic_record(samples, history.time_step(), period)?;
+        let step = history.time_step();
+        let spectrum = |samples: &[f64], rest: &[Complex64], kinks: &[SlopeJump]| {
+            // Without a tail the record must hold the whole revolution.
+            if tail.is_none() && (samples.len() as f64) < (period / step).round() {
+                return Err(crate::Error::RecordTooShort {
+                    record_ms: samples.len() as f64 * step * 1e3,
+                    samples: samples.len(),
+                    period_ms: period * 1e3,
+                });
+            }
+            let full =
+                LineSpectrum::from_record_and_tail(samples, rest, kinks, step, period, limit)?;
             full.check_bands(bands)?;
             Ok(full.truncated(limit))
         };
-        let force = spectrum(&history.contact_force)?;
-        let trajectory = spectrum(&history.trajectory)?;
+        let lines = (limit * period).floor() as usize + 1;
+        let rest = tail.map_or_else(Vec::new, |tail| tail.force_dft_lines(lines));
+        let force_kinks: Vec<SlopeJump> = history.kinks.iter().map(InputKink::of_force).collect();
+        let force = spectrum(&history.contact_force, &rest, &force_kinks)?;
+        // x₀ is zero over the tail: it starts after the last defect.
+        let input_kinks: Vec<SlopeJump> =
+            history.kinks.iter().map(InputKink::of_trajectory).collect();
+        let trajectory = spectrum(&history.trajectory, &[], &input_kinks)?;
         let equivalent_roughness = equivalent_roughness(&force, interaction);
         Ok(ImpactSpectra {
             speed,
@@ -170,7 +204,6 @@ mod tests {
     use crate::contact::HertzContact;
     use crate::track::RationalReceptance;
     use crate::wheel::LumpedWheel;
-    use num_complex::Complex64;
 
     #[test]
     fn eq_10_inverts_eq_9() {

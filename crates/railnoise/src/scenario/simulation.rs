@@ -94,6 +94,7 @@ impl SimulationSpec {
             revolutions,
             record_history: true,
             stop_when_settled: false,
+            closed_form_tail: false,
             max_automatic_step: None,
             max_steps: self.max_steps.unwrap_or(DEFAULT_MAX_STEPS),
         })

@@ -10,6 +10,7 @@ use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::spectrum::kinks::{self, SlopeJump};
 use crate::spectrum::{level_db, Reference};
 use crate::spectrum::{Band, BandLevel};
 use crate::units::{require_positive, Unit};
@@ -17,26 +18,71 @@ use crate::units::{require_positive, Unit};
 /// A period must hold a whole number of steps to this relative tolerance.
 const WHOLE_STEPS_TOLERANCE: f64 = 1e-6;
 
+/// Forward plans a thread keeps: the points of a sweep on one thread run at a few speeds in
+/// turn, each with its own record length, and re-planning costs as much as a transform.
+const KEPT_PLANS: usize = 32;
+
 thread_local! {
-    /// The last forward transform planned on this thread: the signals of one record share
-    /// their length, and planning an awkward length (a product of large primes) costs more
-    /// than the transform itself.
-    static LAST_PLAN: RefCell<Option<Arc<dyn RealToComplex<f64>>>> = const { RefCell::new(None) };
+    /// This thread's most recently used forward plans, the newest last.
+    static PLANS: RefCell<Vec<Arc<dyn RealToComplex<f64>>>> = const { RefCell::new(Vec::new()) };
 }
 
-/// A forward real transform of length n, reusing this thread's last plan if it fits.
+/// A forward real transform of length n, from this thread's kept plans if one fits.
 fn plan(n: usize) -> Arc<dyn RealToComplex<f64>> {
-    LAST_PLAN.with(|last| {
-        let mut last = last.borrow_mut();
-        match last.as_ref() {
-            Some(plan) if plan.len() == n => Arc::clone(plan),
-            _ => {
-                let plan = RealFftPlanner::<f64>::new().plan_fft_forward(n);
-                *last = Some(Arc::clone(&plan));
-                plan
-            }
+    PLANS.with(|plans| {
+        let mut plans = plans.borrow_mut();
+        let plan = match plans.iter().position(|plan| plan.len() == n) {
+            Some(i) => plans.remove(i),
+            None => RealFftPlanner::<f64>::new().plan_fft_forward(n),
+        };
+        if plans.len() == KEPT_PLANS {
+            plans.remove(0);
         }
+        plans.push(Arc::clone(&plan));
+        plan
     })
+}
+
+/// The number N of steps of `time_step` [s] in a period [s].
+///
+/// # Errors
+/// A non-positive step or period; a period that is not a whole number of steps.
+fn whole_steps(time_step: f64, period: f64) -> Result<usize> {
+    require_positive("time step", time_step, Unit::S)?;
+    require_positive("period", period, Unit::S)?;
+    let steps = period / time_step;
+    let n = steps.round();
+    if n < 1.0 || (steps - n).abs() > WHOLE_STEPS_TOLERANCE * n {
+        return Err(Error::Inconsistent {
+            message: format!(
+                "a period of {period} s is {steps} steps of {time_step} s; a line spectrum \
+                 needs a whole number of steps per period"
+            ),
+        });
+    }
+    Ok(n as usize)
+}
+
+/// The forward discrete Fourier transform X_m = Σ x_k e^{−2πimk/N}, m = 0 … N/2, of `input`
+/// (used as scratch).
+fn transform(input: &mut [f64]) -> Vec<Complex64> {
+    let transform = plan(input.len());
+    let mut output = transform.make_output_vec();
+    transform
+        .process(input, &mut output)
+        .expect("buffers made by the plan have its lengths");
+    output
+}
+
+/// The one-sided rms amplitude of line m of an N-point transform X_m: X₀/N for the mean and
+/// the Nyquist line, √2 |X_m|/N otherwise.
+fn rms_line(x: Complex64, m: usize, n: usize) -> Complex64 {
+    let weight = if m == 0 || 2 * m == n {
+        1.0
+    } else {
+        std::f64::consts::SQRT_2
+    };
+    x * (weight / n as f64)
 }
 
 /// The lines of a periodic signal: complex rms amplitudes at the harmonics of 1/T.
@@ -62,19 +108,7 @@ impl LineSpectrum {
     /// A non-positive step or period; a period that is not a whole number of steps;
     /// [`Error::RecordTooShort`] for fewer than N samples.
     pub fn from_periodic_record(samples: &[f64], time_step: f64, period: f64) -> Result<Self> {
-        require_positive("time step", time_step, Unit::S)?;
-        require_positive("period", period, Unit::S)?;
-        let steps = period / time_step;
-        let n = steps.round();
-        if n < 1.0 || (steps - n).abs() > WHOLE_STEPS_TOLERANCE * n {
-            return Err(Error::Inconsistent {
-                message: format!(
-                    "a period of {period} s is {steps} steps of {time_step} s; a line spectrum \
-                     needs a whole number of steps per period"
-                ),
-            });
-        }
-        let n = n as usize;
+        let n = whole_steps(time_step, period)?;
         if samples.len() < n {
             return Err(Error::RecordTooShort {
                 record_ms: samples.len() as f64 * time_step * 1e3,
@@ -83,28 +117,54 @@ impl LineSpectrum {
             });
         }
         let mut input = samples[samples.len() - n..].to_vec();
-        let transform = plan(n);
-        let mut output = transform.make_output_vec();
-        transform
-            .process(&mut input, &mut output)
-            .expect("buffers made by the plan have its lengths");
-        let inverse_n = 1.0 / n as f64;
-        let lines = output
-            .iter()
-            .enumerate()
-            .map(|(m, x)| {
-                let weight = if m == 0 || 2 * m == n {
-                    inverse_n
-                } else {
-                    std::f64::consts::SQRT_2 * inverse_n
-                };
-                x * weight
-            })
-            .collect();
+        let output = transform(&mut input);
+        let lines = output.iter().enumerate().map(|(m, x)| rms_line(*x, m, n));
         Ok(LineSpectrum {
             fundamental: 1.0 / period,
-            lines,
+            lines: lines.collect(),
             upper_limit: 0.5 / time_step,
+        })
+    }
+
+    /// The line spectrum up to `limit` [Hz] of one period of N samples whose first ones are
+    /// `recorded` and whose rest is known in closed form: `tail[m]` is the rest's part of line
+    /// m of the discrete Fourier transform, Σ_{k ≥ recorded} x_k e^{−2πimk/N} (zero beyond
+    /// the lines given). The signal's slope jumps `kinks` are taken out before the transform
+    /// and their lines put back exactly ([`crate::spectrum::SlopeJump`]).
+    ///
+    /// # Errors
+    /// As for [`LineSpectrum::from_periodic_record`]; more samples recorded than a period.
+    pub fn from_record_and_tail(
+        recorded: &[f64],
+        tail: &[Complex64],
+        kinks: &[SlopeJump],
+        time_step: f64,
+        period: f64,
+        limit: f64,
+    ) -> Result<Self> {
+        let n = whole_steps(time_step, period)?;
+        if recorded.len() > n {
+            return Err(Error::Inconsistent {
+                message: format!(
+                    "{} samples recorded of a period of {n}: more than one period",
+                    recorded.len()
+                ),
+            });
+        }
+        let mut input = vec![0.0; n];
+        input[..recorded.len()].copy_from_slice(recorded);
+        kinks::subtract(&mut input, period, kinks);
+        let mut output = transform(&mut input);
+        let limit = limit.min(0.5 / time_step);
+        let count = ((limit * period).floor() as usize + 1).min(output.len());
+        kinks::add_lines(&mut output[..count], n, period, kinks);
+        let zero = Complex64::new(0.0, 0.0);
+        let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
+        let lines = (0..count).map(|m| rms_line(output[m] + rest(m), m, n));
+        Ok(LineSpectrum {
+            fundamental: 1.0 / period,
+            lines: lines.collect(),
+            upper_limit: limit,
         })
     }
 

@@ -31,12 +31,17 @@
 //! the named references of [`Reference`]: force 1 N, displacement and roughness 1 µm,
 //! velocity 10⁻⁹ m/s.
 //!
+//! **Kinks.** The line spectrum of a revolution takes out the slope jumps of its signal at
+//! known times before the discrete transform and puts their lines back exactly ([`SlopeJump`]):
+//! the lines then err by O((ωh)⁴) instead of O((ωh)²) of themselves.
+//!
 //! **A-weighting.** IEC 61672-1:2013 Annex E ([`a_weighting_db`]).
 
 mod adaptive;
 mod axis;
 mod bands;
 mod fourier;
+mod kinks;
 mod levels;
 mod table;
 mod weighting;
@@ -45,6 +50,7 @@ pub use adaptive::{band_mean, band_means, Peak};
 pub use axis::log_spaced;
 pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
 pub use fourier::LineSpectrum;
+pub use kinks::SlopeJump;
 pub use levels::{level_db, Reference};
 pub(crate) use table::{commented_csv, compiled_column};
 pub use weighting::a_weighting_db;

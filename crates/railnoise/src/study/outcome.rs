@@ -35,7 +35,9 @@ impl CaseSpectra {
                 message: "the spectra need the time history of the run".to_string(),
             })?;
         let interaction = LinearInteraction::of_system(&case.system)?;
-        let spectra = ImpactSpectra::new(history, speed, case.wheel_radius, &interaction, bands)?;
+        let tail = response.tail.as_ref();
+        let radius = case.wheel_radius;
+        let spectra = ImpactSpectra::with_tail(history, tail, speed, radius, &interaction, bands)?;
         let bands = spectra.band_levels();
         let in_range: Vec<RoughnessBand> = bands
             .iter()

@@ -32,7 +32,9 @@ pub struct SweepPoint {
 /// calls `progress` once per point done (from any thread).
 ///
 /// Each case keeps its own `[simulation]` settings (step, revolutions); the history of the
-/// last revolution is always recorded, since the spectra need every step. What does not
+/// last revolution is always recorded, since the spectra need every step, up to where the
+/// response has settled and the rest follows in closed form
+/// ([`SimulationOptions::closed_form_tail`]). What does not
 /// depend on the speed (the automatic step, the modal bounds) is prepared once per case and
 /// load.
 ///
@@ -50,9 +52,12 @@ pub fn sweep(
         let case = &resolving(case, bands)?;
         for &load_kn in loads_kn {
             let loaded = case.with_load(load_kn * KN)?;
+            // The spectra need the force and x₀ of the whole revolution, which the settled
+            // tail gives in closed form once the impact has died down.
             let options = SimulationOptions {
                 record_history: true,
                 stop_when_settled: false,
+                closed_form_tail: true,
                 ..loaded.options.clone()
             };
             let simulator =

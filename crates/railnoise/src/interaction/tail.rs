@@ -1,0 +1,187 @@
+//! The settled tail of a revolution: once the response has died down to a linear free decay
+//! after the last defect, the rest of the revolution follows in closed form.
+//!
+//! Near the static equilibrium the deviation of the state evolves as e = Σᵢ uᵢ ηᵢ e^{λᵢ t}
+//! ([`crate::interaction::settle`]), and RK4 advances each mode by its amplification
+//! R(λᵢh) = 1 + z + z²/2 + z³/6 + z⁴/24 (z = λᵢh) a step. From sample k_s on, the contact
+//! force the run would have recorded is therefore
+//!
+//! f_k = W + Σᵢ aᵢ zᵢ^{k − k_s},  aᵢ = k_H C_δ uᵢ ηᵢ,  zᵢ = R(λᵢ h),
+//!
+//! to the linearisation of the Hertz spring (a relative error of ΔF/(6W) of the deviation ΔF),
+//! and its part of each line of the revolution's discrete Fourier transform is a geometric
+//! sum: Σ_{k=k_s}^{N−1} f_k w^{mk} with w = e^{−2πi/N}. A revolution of 1 s at 10 km/h whose
+//! impact has died down after 0.1 s thus costs the 0.1 s of integration and, per line, one
+//! geometric sum per mode.
+
+use std::f64::consts::TAU;
+
+use num_complex::Complex64;
+
+/// The closed-form rest of a revolution's contact force, from the sample the run stopped at.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SettledTail {
+    /// Index k_s of the first sample of the tail: the history holds the samples before it.
+    pub start: usize,
+    /// Samples N of the whole revolution.
+    pub samples: usize,
+    /// The static load W [N].
+    pub load: f64,
+    /// Each mode's force amplitude aᵢ at the first sample of the tail [N] and its RK4
+    /// amplification zᵢ per step. Modes come in conjugate pairs, so their sum is real.
+    modes: Vec<(Complex64, Complex64)>,
+}
+
+impl SettledTail {
+    pub(crate) fn new(
+        start: usize,
+        samples: usize,
+        load: f64,
+        modes: Vec<(Complex64, Complex64)>,
+    ) -> Self {
+        SettledTail {
+            start,
+            samples,
+            load,
+            modes,
+        }
+    }
+
+    /// The contact force f_k [N] at sample k ≥ [`SettledTail::start`].
+    pub fn force(&self, k: usize) -> f64 {
+        let steps = k.saturating_sub(self.start) as i32;
+        let deviation: Complex64 = self.modes.iter().map(|(a, z)| a * z.powi(steps)).sum();
+        self.load + deviation.re
+    }
+
+    /// The tail's part of line m of the revolution's discrete Fourier transform,
+    /// Σ_{k=k_s}^{N−1} f_k e^{−2πimk/N} [N].
+    pub fn force_dft(&self, m: usize) -> Complex64 {
+        self.force_dft_from(m, 1)[0]
+    }
+
+    /// [`SettledTail::force_dft`] of the lines 0 … count − 1.
+    pub fn force_dft_lines(&self, count: usize) -> Vec<Complex64> {
+        let mut lines = Vec::with_capacity(count);
+        // Each block starts from exact unit phasors and steps through its lines by products,
+        // so that the rounding of the products never accumulates over more than a block.
+        const BLOCK: usize = 512;
+        for first in (0..count).step_by(BLOCK) {
+            lines.extend(self.force_dft_from(first, BLOCK.min(count - first)));
+        }
+        lines
+    }
+
+    /// Lines first … first + count − 1 by recurrences on the unit phasors: no transcendental
+    /// function per line.
+    fn force_dft_from(&self, first: usize, count: usize) -> Vec<Complex64> {
+        let n = self.samples;
+        let len = n - self.start;
+        let unit =
+            |numerator: usize| Complex64::from_polar(1.0, -TAU * (numerator % n) as f64 / n as f64);
+        // Line m needs w^m, w^{m·len} and w^{m·k_s}, each the previous line's times a step.
+        let (mut w, mut w_len, mut w_start) = (
+            unit(first),
+            unit(first * len % n),
+            unit(first * self.start % n),
+        );
+        let (step, step_len, step_start) = (unit(1), unit(len), unit(self.start));
+        let decays: Vec<Complex64> = self.modes.iter().map(|(_, z)| z.powf(len as f64)).collect();
+        let mut lines = Vec::with_capacity(count);
+        for m in first..first + count {
+            let mean = if m.is_multiple_of(n) {
+                Complex64::new(len as f64, 0.0)
+            } else {
+                (1.0 - w_len) / (1.0 - w)
+            };
+            let mut sum = self.load * mean;
+            for ((a, z), z_len) in self.modes.iter().zip(&decays) {
+                // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
+                sum += a * (1.0 - z_len * w_len) / (1.0 - z * w);
+            }
+            lines.push(w_start * sum);
+            w *= step;
+            w_len *= step_len;
+            w_start *= step_start;
+        }
+        lines
+    }
+}
+
+/// The amplification of a mode of rate λ over one RK4 step h: the Taylor polynomial of e^{λh}
+/// to fourth order.
+pub(crate) fn rk4_amplification(rate: Complex64, step: f64) -> Complex64 {
+    let z = rate * step;
+    1.0 + z * (1.0 + z / 2.0 * (1.0 + z / 3.0 * (1.0 + z / 4.0)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tail() -> SettledTail {
+        let z = Complex64::from_polar(0.9995, 0.01);
+        let a = Complex64::new(3.0, -2.0);
+        SettledTail::new(
+            700,
+            2_000,
+            100e3,
+            vec![
+                (a, z),
+                (a.conj(), z.conj()),
+                (Complex64::new(-1.5, 0.0), Complex64::new(0.99, 0.0)),
+            ],
+        )
+    }
+
+    #[test]
+    fn the_closed_form_lines_are_the_sums_of_the_samples() {
+        let tail = tail();
+        let n = tail.samples;
+        for m in [0, 1, 3, 17, 999, 1000] {
+            let direct: Complex64 = (tail.start..n)
+                .map(|k| {
+                    tail.force(k) * Complex64::from_polar(1.0, -TAU * (m * k % n) as f64 / n as f64)
+                })
+                .sum();
+            let closed = tail.force_dft(m);
+            // 1300 terms of size 1e5 summed directly: rounding of about 1e-16 × 1e5 × 1300.
+            assert!(
+                (closed - direct).norm() < 1e-7 * 1e5,
+                "line {m}: {closed} vs {direct}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_lines_by_recurrence_are_the_lines_one_by_one() {
+        let tail = tail();
+        let lines = tail.force_dft_lines(1_500);
+        for m in [0, 1, 511, 512, 513, 1_499] {
+            let exact = tail.force_dft(m);
+            // Up to 511 products of unit phasors since the block's exact start.
+            assert!(
+                (lines[m] - exact).norm() <= 1e-10 * exact.norm().max(1.0),
+                "line {m}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_force_is_real_and_starts_at_the_deviation() {
+        let tail = tail();
+        assert_eq!(tail.force(tail.start), 100e3 + 2.0 * 3.0 - 1.5);
+    }
+
+    #[test]
+    fn the_amplification_is_rk4_on_a_linear_mode() {
+        // One RK4 step of y' = λy from y = 1, written out.
+        let (rate, h) = (Complex64::new(-300.0, 4e4), 5e-6);
+        let k1 = rate;
+        let k2 = rate * (1.0 + 0.5 * h * k1);
+        let k3 = rate * (1.0 + 0.5 * h * k2);
+        let k4 = rate * (1.0 + h * k3);
+        let step = 1.0 + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        assert!((rk4_amplification(rate, h) - step).norm() < 1e-15);
+    }
+}
