@@ -30,19 +30,18 @@ fn simulator(case: &Case, closed_form_tail: bool) -> Simulator {
 fn the_tail_gives_the_spectra_and_summary_of_the_whole_revolution() {
     let bands = third_octave_bands();
     let (mut worst_db, mut settled, mut steps_saved) = (0.0f64, 0, 0usize);
+    let mut unsettled = Vec::new();
     for case in fig13_cases() {
         let (whole, short) = (simulator(&case, false), simulator(&case, true));
         for speed_kmh in (1..=20).map(|k| 10.0 * f64::from(k)) {
             let speed = speed_kmh / 3.6;
             let a = whole.run(&case.trajectory, speed).unwrap();
             let b = short.run(&case.trajectory, speed).unwrap();
-            eprintln!(
-                "{} {speed_kmh} tail {:?}",
-                case.label,
-                b.tail.as_ref().map(|t| (t.start, t.samples))
-            );
             assert_eq!(a.summary, b.summary, "{} at {speed_kmh} km/h", case.label);
-            let Some(tail) = &b.tail else { continue };
+            let Some(tail) = &b.tail else {
+                unsettled.push(format!("{} at {speed_kmh} km/h", case.label));
+                continue;
+            };
             settled += 1;
             steps_saved += tail.samples - tail.start;
             let sa = CaseSpectra::of(&case, speed, &a, &bands).unwrap();
@@ -63,7 +62,15 @@ fn the_tail_gives_the_spectra_and_summary_of_the_whole_revolution() {
     eprintln!(
         "{settled} of 80 runs settled; {steps_saved} steps saved; worst band {worst_db:.2e} dB"
     );
-    assert!(settled > 0);
+    eprintln!("not settled within the revolution: {unsettled:?}");
+    // The response dies down within about 50 ms of the flat: only at the top speeds, whose
+    // revolution lasts 52–58 ms, may it run on to the end.
+    assert!(
+        unsettled
+            .iter()
+            .all(|case| case.contains("at 19") || case.contains("at 200")),
+        "{unsettled:?}"
+    );
     // The tolerance for the band levels of a settled run.
     assert!(worst_db <= 0.01, "{worst_db} dB");
 }
