@@ -144,11 +144,13 @@ fn a_fast_first_order_track_is_refused() {
     run_refused(&allowed(&scenario, ""), "stiffest part of the system");
 }
 
+/// A 0.1 g mass on a 5000 GN/m spring: ω = 2.2e8 rad/s, an automatic step of 2.2 ns and some
+/// 58 million steps for the reference revolution, beyond the default 20 million.
 #[test]
 fn a_stiff_chain_wheel_is_refused() {
     let scenario = replaced(
         "model = \"two-mass\"",
-        "model = \"chain\"\nmasses_kg = [600.0, 0.001]\nstiffnesses_gn_per_m = [5000.0]\n\
+        "model = \"chain\"\nmasses_kg = [600.0, 0.0001]\nstiffnesses_gn_per_m = [5000.0]\n\
          dampings_kns_per_m = [1.0]",
     );
     run_refused(&allowed(&scenario, ""), "stiffest part of the system");
@@ -173,7 +175,7 @@ fn until_periodic_is_bounded_by_its_most_revolutions() {
 
 #[test]
 fn a_raised_limit_lets_a_refused_run_through() {
-    // Six revolutions of the reference (24 500 steps each) exceed a limit of 100 000 steps
+    // Six revolutions of the reference (29 400 steps each) exceed a limit of 100 000 steps
     // and fit in one of 200 000.
     let dir = tempfile::tempdir().unwrap();
     let lines = |max_steps: u64| format!("revolutions = 6\nmax_steps = {max_steps}");

@@ -2,12 +2,13 @@
 
 use anyhow::Result;
 use railnoise::interaction::{
-    automatic_time_step, ImpactSummary, SimulationOptions, Simulator, STEP_PER_INVERSE_OMEGA,
+    automatic_time_step, ImpactSummary, SimulationOptions, Simulator, PEAK_ERROR_CONSTANT,
+    PEAK_FORCE_TOLERANCE, STEP_PER_INVERSE_OMEGA,
 };
 use railnoise::scenario::Case;
 
 use railnoise::spectrum::third_octave_bands;
-use railnoise::study::run_case;
+use railnoise::study::{run_case, BAND_STEP_PRODUCT, BAND_TOLERANCE_DB};
 use railnoise_plot::chart::{render_svg, Panel, Series};
 use railnoise_plot::time_history_plot;
 
@@ -332,8 +333,9 @@ pub(crate) fn convergence(s: &mut Section) -> Result<()> {
          10–200 km/h and 25, 50 and 100 kN, against h/64:\n\n",
         automatic_time_step(&case_with("r", 2e-3, 0.121)?.system)? * 1e6
     ));
-    // Steps as multiples of the automatic one: h ω_max = 2, 1, 0.5 and 0.25 (the default).
-    let multiples = [8.0, 4.0, 2.0, 1.0];
+    // Steps h ω_max = 2, 1, 0.5 (the default) and 0.25, as multiples of the automatic one.
+    let products = [2.0, 1.0, 0.5, 0.25];
+    let multiples = products.map(|p| p / STEP_PER_INVERSE_OMEGA);
     let mut worst = vec![(0.0f64, String::new()); multiples.len()];
     for load in [25.0, 50.0, 100.0] {
         for (label, depth, length) in FLATS {
@@ -351,7 +353,8 @@ pub(crate) fn convergence(s: &mut Section) -> Result<()> {
                         .summary
                         .peak_force)
                 };
-                let reference = peak(auto / 64.0)?;
+                // 1/64 of the finest step of the table.
+                let reference = peak(auto * multiples[multiples.len() - 1] / 64.0)?;
                 for (i, m) in multiples.iter().enumerate() {
                     let error = ((peak(auto * m)? - reference) / reference).abs();
                     if error > worst[i].0 {
@@ -361,16 +364,23 @@ pub(crate) fn convergence(s: &mut Section) -> Result<()> {
             }
         }
     }
-    let mut table = Table::new(&["h ω_max", "worst peak-force error", "case"]);
-    for (m, (e, case)) in multiples.iter().zip(&worst) {
+    let mut table = Table::new(&[
+        "h ω_max",
+        "worst peak-force error",
+        "C = error/(h ω_max)⁴",
+        "case",
+    ]);
+    for (p, (e, case)) in products.iter().zip(&worst) {
         table.row(vec![
-            format!("{}", STEP_PER_INVERSE_OMEGA * m),
+            format!("{p}"),
             format!("{e:.1e}"),
+            format!("{:.1e}", e / p.powi(4)),
             case.clone(),
         ]);
     }
     s.push(&table.render());
-    let default = worst[multiples.len() - 1].0;
+    let at_default = products.iter().position(|&p| p == STEP_PER_INVERSE_OMEGA);
+    let default = worst[at_default.expect("the default step is a row of the table")].0;
     s.push("\n");
     s.claims(vec![Claim::new(
         "1.6-default-step",
@@ -380,21 +390,22 @@ pub(crate) fn convergence(s: &mut Section) -> Result<()> {
     .judged(
         default,
         format!("{default:.1e} relative, worst case"),
-        Criterion::AtMost(STEP_ERROR),
+        Criterion::AtMost(PEAK_FORCE_TOLERANCE),
         "",
         "relative; far below any difference read from the paper's figures",
     )]);
     s.push(&format!(
-        "\nThe default sits where the worst case is {:.0} times inside that tolerance; halving the \
-         step from h ω_max = 1 shrinks the error of a case without loss of contact at the fourth \
-         order of RK4 (tested).\n\n",
-        STEP_ERROR / default
+        "\nThe default is sized from the tolerance: h ω_max = (1e-4/C)^{{1/4}} with the largest C \
+         of the table, {PEAK_ERROR_CONSTANT:.1e} (`PEAK_ERROR_CONSTANT`), gives 0.52, taken to one \
+         figure. Its worst case is {:.1} times inside the tolerance. Halving the step from \
+         h ω_max = 1 shrinks the error of a case without loss of contact at the fourth order of \
+         RK4 (tested). Band levels up to a band of upper edge f_u ask for h ≤ {BAND_STEP_PRODUCT}/f_u \
+         as well (4.46 µs for the 10 kHz band), sized by step halving over the same cases to \
+         {BAND_TOLERANCE_DB} dB (`tests/step_accuracy.rs`).\n\n",
+        PEAK_FORCE_TOLERANCE / default
     ));
     Ok(())
 }
-
-/// The relative error of the peak force the default step must keep to.
-const STEP_ERROR: f64 = 1e-4;
 
 /// Section 1.7: the time histories of Figs. 10 and 11.
 pub(crate) fn histories(s: &mut Section) -> Result<()> {

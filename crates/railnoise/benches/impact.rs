@@ -82,20 +82,80 @@ fn fig13_sweep(bencher: Bencher) {
     bencher.counter(ItemsCount::new(steps)).bench(sweep);
 }
 
-/// The Fig. 13 sweep as `railnoise sweep` computes it (issue 13's starting point): the four
-/// flats × 10…200 km/h at 100 kN, every revolution recorded for its spectra, band levels and
-/// R_eq 10 Hz–10 kHz. Run with `RAYON_NUM_THREADS=1` for the one-core figure.
+/// The Fig. 13 sweep as `railnoise sweep` computes it: the four flats × 10…200 km/h at
+/// 100 kN, each revolution recorded until it has settled (the rest in closed form) for its
+/// spectra, band levels and R_eq 10 Hz–10 kHz. Run with `RAYON_NUM_THREADS=1` for the
+/// one-core figure.
 #[divan::bench(sample_count = 10)]
 fn fig13_sweep_with_spectra(bencher: Bencher) {
-    use railnoise::paper;
-    use railnoise::scenario::Case;
-    use railnoise::spectrum::third_octave_bands;
-    let case = Case::reference();
-    let flats: Vec<Case> = paper::fig13_flats()
+    let (flats, speeds, bands) = fig13_grid();
+    bencher.bench(|| railnoise::study::sweep(&flats, &speeds, &[100.0], &bands, &|| {}).unwrap());
+}
+
+/// The 240-case sweep of `railnoise sweep scenarios/flats-fig13.toml --speeds-kmh 10:200:10
+/// --loads-kn 25,50,100`, with spectra. Its time with `RAYON_NUM_THREADS=1` and `=2` gives the
+/// parallel efficiency.
+#[divan::bench(sample_count = 10)]
+fn sweep_240_with_spectra(bencher: Bencher) {
+    let (flats, speeds, bands) = fig13_grid();
+    bencher.bench(|| {
+        railnoise::study::sweep(&flats, &speeds, &[25.0, 50.0, 100.0], &bands, &|| {}).unwrap()
+    });
+}
+
+/// One point of that sweep split in two: the integration of the reference case at 80 km/h up
+/// to its settled tail (counting RK4 steps) …
+#[divan::bench]
+fn reference_point_integration(bencher: Bencher) {
+    let (case, simulator, _) = reference_point();
+    let steps = simulator.run(&case.trajectory, 80.0 / 3.6).unwrap().steps;
+    bencher.counter(ItemsCount::new(steps)).bench(|| {
+        simulator
+            .run(&case.trajectory, divan::black_box(80.0 / 3.6))
+            .unwrap()
+    });
+}
+
+/// … and the rest of the point's pipeline on its response: force and x₀ spectra with the
+/// tail and the kinks, R_eq, band levels and overall levels.
+#[divan::bench]
+fn reference_point_spectra(bencher: Bencher) {
+    let (case, simulator, bands) = reference_point();
+    let response = simulator.run(&case.trajectory, 80.0 / 3.6).unwrap();
+    bencher.bench(|| {
+        railnoise::study::CaseSpectra::of(&case, 80.0 / 3.6, divan::black_box(&response), &bands)
+            .unwrap()
+    });
+}
+
+fn fig13_grid() -> (
+    Vec<railnoise::scenario::Case>,
+    Vec<f64>,
+    Vec<railnoise::spectrum::Band>,
+) {
+    let case = railnoise::scenario::Case::reference();
+    let flats = paper::fig13_flats()
         .into_iter()
         .map(|flat| case.with_defect(flat).unwrap())
         .collect();
-    let speeds: Vec<f64> = (1..=20).map(|i| 10.0 * f64::from(i)).collect();
-    let bands = third_octave_bands();
-    bencher.bench(|| railnoise::study::sweep(&flats, &speeds, &[100.0], &bands, &|| {}).unwrap());
+    let speeds = (1..=20).map(|i| 10.0 * f64::from(i)).collect();
+    (flats, speeds, railnoise::spectrum::third_octave_bands())
+}
+
+/// The reference case prepared as a sweep prepares a point: step capped for the bands, the
+/// history recorded up to the settled tail.
+fn reference_point() -> (
+    railnoise::scenario::Case,
+    Simulator,
+    Vec<railnoise::spectrum::Band>,
+) {
+    let bands = railnoise::spectrum::third_octave_bands();
+    let case =
+        railnoise::study::resolving(&railnoise::scenario::Case::reference(), &bands).unwrap();
+    let options = SimulationOptions {
+        closed_form_tail: true,
+        ..case.options.clone()
+    };
+    let simulator = Simulator::new(case.system.clone(), options).unwrap();
+    (case, simulator, bands)
 }

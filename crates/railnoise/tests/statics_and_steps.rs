@@ -3,7 +3,9 @@
 mod common;
 
 use common::{paper_system, rounded_flat};
-use railnoise::interaction::{automatic_time_step, simulate, stability_limit, SimulationOptions};
+use railnoise::interaction::{
+    automatic_time_step, simulate, stability_limit, SimulationOptions, STEP_PER_INVERSE_OMEGA,
+};
 use railnoise::Error;
 
 #[test]
@@ -51,7 +53,7 @@ fn peak_without_loss(h: f64) -> f64 {
 #[test]
 fn halving_the_step_shrinks_the_error_at_fourth_order() {
     // h ω_max from 1 down to 0.25: inside the asymptotic range and far above rounding.
-    let base = 4.0 * automatic_time_step(&paper_system(100e3)).unwrap();
+    let base = automatic_time_step(&paper_system(100e3)).unwrap() / STEP_PER_INVERSE_OMEGA;
     let reference = peak_without_loss(base / 64.0);
     let errors: Vec<f64> = [1.0, 2.0, 4.0]
         .iter()
@@ -148,5 +150,34 @@ fn stopping_when_settled_changes_nothing_in_the_summary() {
                 );
             }
         }
+    }
+}
+
+/// The rounded 2 mm flat at 30 km/h touches its least force where x₀ peaks, at the middle of
+/// the flat: a kink of x₀, and so of the force. The monitor sees the contact at the kink with
+/// each side's rate; a cubic drawn across it had put the minimum 1.03 kN (3 %) too low at a
+/// 10.584 µs step.
+#[test]
+fn a_least_force_at_a_kink_is_found_whatever_the_step() {
+    let minimum = |h: f64| {
+        let options = SimulationOptions {
+            time_step: Some(h),
+            ..SimulationOptions::summary_only()
+        };
+        simulate(
+            &paper_system(100e3),
+            &rounded_flat(2e-3, 0.121),
+            30.0 / 3.6,
+            &options,
+        )
+        .unwrap()
+        .summary
+        .min_force
+    };
+    let reference = minimum(1.25e-6);
+    for h in [2.5e-6, 5.35e-6, 10.584e-6, 10.7e-6, 14e-6] {
+        // RK4's own error at these steps is below 1e-5 of the force (docs/validation.md §1.6).
+        let relative = (minimum(h) / reference - 1.0).abs();
+        assert!(relative < 1e-5, "h = {h}: {relative}");
     }
 }

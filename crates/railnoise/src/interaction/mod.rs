@@ -31,7 +31,10 @@ pub use simulate::{simulate, ImpactResponse, Revolutions, SimulationOptions, Sim
 pub use summary::{ContactLoss, Impact, ImpactSummary};
 pub use system::{CoupledSystem, MAX_TRACK_ORDER};
 pub use tail::SettledTail;
-pub use time_step::{automatic_time_step, stability_limit, StabilityLimit, STEP_PER_INVERSE_OMEGA};
+pub use time_step::{
+    automatic_time_step, stability_limit, StabilityLimit, PEAK_ERROR_CONSTANT,
+    PEAK_FORCE_TOLERANCE, STEP_PER_INVERSE_OMEGA,
+};
 pub use work::{
     fft_friendly_count, WorkEstimate, DEFAULT_MAX_STEPS, MAX_STEPS_CEILING,
     MIN_STEPS_PER_REVOLUTION,

@@ -190,6 +190,14 @@ impl ImpactMonitor {
         }
     }
 
+    /// Takes a kink of the input met between two samples: the contact there with the rates
+    /// just before it and just after. The force's slope jumps there, so the cubics between
+    /// samples end and start at the kink, each with its own side's rate.
+    pub(crate) fn push_kink(&mut self, before: ContactSample, after: ContactSample) {
+        self.push(before);
+        self.previous = after;
+    }
+
     /// The largest and smallest contact force so far [N].
     pub(crate) fn extremes(&self) -> (f64, f64) {
         (self.peak.1, self.minimum.1)

@@ -437,7 +437,8 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
                 }
             }
             let kinks = history.as_mut().map(|h| &mut h.kinks);
-            input = self.advance(y, &rate, contact.stiffness, t, &mut next_break, kinks);
+            let start = (contact.stiffness, t);
+            input = self.advance(y, &rate, start, &mut next_break, &mut monitor, kinks)?;
             self.steps += 1;
         }
         Ok(Revolution {
@@ -480,19 +481,22 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         }
     }
 
-    /// One output step from t, split at any kink of the input inside it; each kink crossed
-    /// (or met at t, where the contact's tangent stiffness is `stiffness`) is noted in
-    /// `kinks`. Returns the input at the end of the step.
+    /// One output step from t, split at any kink of the input inside it. The monitor sees the
+    /// contact at each kink crossed, and each (or one met at t, where the contact's tangent
+    /// stiffness is `stiffness`) is noted in `kinks`. Returns the input at the end of the step.
+    ///
+    /// # Errors
+    /// [`Error::Diverged`] for a non-finite contact force at a kink.
     #[inline(always)]
     fn advance(
         &self,
         y: &mut S::State,
         rate: &S::State,
-        stiffness: f64,
-        t: f64,
+        (stiffness, t): (f64, f64),
         next_break: &mut usize,
+        monitor: &mut ImpactMonitor,
         mut kinks: Option<&mut Vec<InputKink>>,
-    ) -> (f64, f64) {
+    ) -> Result<(f64, f64)> {
         let h = self.grid.step;
         let end = t + h;
         let mut from = t;
@@ -513,13 +517,41 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             from = kink;
             let mut fresh = self.kernel.zero();
             let contact = self.kernel.derivative(y, self.input(from).0, &mut fresh);
+            let kink = self.kink(distance, from, contact.stiffness);
+            self.monitor_kink(monitor, &contact, &fresh, distance, from)?;
             if let Some(kinks) = kinks.as_deref_mut() {
-                kinks.push(self.kink(distance, from, contact.stiffness));
+                kinks.push(kink);
             }
             split_rate = Some(fresh);
             *next_break += 1;
         }
-        self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, end - from)
+        Ok(self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, end - from))
+    }
+
+    /// Shows the monitor the contact at a kink of x₀ at rolled distance s, time t, with x₀'s
+    /// rate on either side of it.
+    fn monitor_kink(
+        &self,
+        monitor: &mut ImpactMonitor,
+        contact: &ContactState,
+        rate: &S::State,
+        distance: f64,
+        time: f64,
+    ) -> Result<()> {
+        let hair = 1e-9 * self.trajectory.circumference();
+        let side = |s: f64| {
+            let input_rate = self.trajectory.at_within_revolution(s).1 * self.grid.speed;
+            self.sample(time, contact, rate, input_rate)
+        };
+        let (before, after) = (side(distance - hair), side(distance + hair));
+        if !(contact.force.is_finite() && before.compression_rate.is_finite()) {
+            return Err(Error::Diverged {
+                time_ms: time * 1e3,
+                what: "the contact force".to_string(),
+            });
+        }
+        monitor.push_kink(before, after);
+        Ok(())
     }
 
     /// The kink of x₀ at rolled distance s, met at time t with the contact's tangent stiffness
@@ -599,26 +631,26 @@ mod tests {
         let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
         let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
         let speed = 80.0 / 3.6;
-        // Two revolutions of about 24 300 steps each.
+        // Two revolutions of about 12 200 steps each (0.13 s at 10.7 µs).
         let steps = reference_simulator(1)
             .work(trajectory.circumference() / speed)
             .steps();
-        assert!((40_000.0..60_000.0).contains(&steps), "{steps}");
-        let error = reference_simulator(30_000)
+        assert!((20_000.0..30_000.0).contains(&steps), "{steps}");
+        let error = reference_simulator(15_000)
             .run(&trajectory, speed)
             .unwrap_err();
         assert!(
             matches!(
                 error,
                 Error::TooMuchWork {
-                    limit: 30_000,
+                    limit: 15_000,
                     revolutions: 2,
                     ..
                 }
             ),
             "{error}"
         );
-        let response = reference_simulator(60_000).run(&trajectory, speed).unwrap();
+        let response = reference_simulator(30_000).run(&trajectory, speed).unwrap();
         assert_eq!(response.steps as f64, steps);
     }
 }

@@ -11,13 +11,23 @@ use num_complex::Complex64;
 use crate::error::{Error, Result};
 use crate::interaction::CoupledSystem;
 
-/// The automatic step is this fraction of 1/ω_max, ω_max the largest |λ| of the system
-/// linearised at the static load.
+/// The relative error of the peak force that the automatic step keeps to.
+pub const PEAK_FORCE_TOLERANCE: f64 = 1e-4;
+
+/// RK4's error constant C of the peak force on the coupled system: its relative error is about
+/// C (h ω_max)⁴, ω_max the largest |λ| of the system linearised at the static load.
 ///
-/// Chosen from the convergence study in `docs/validation.md`: at h ω_max = 0.25 the peak force
-/// of every paper case (new and rounded flats of 1 and 2 mm, 30–200 km/h, loss of contact
-/// included) agrees with a run at a quarter of the step to better than 1e-4.
-pub const STEP_PER_INVERSE_OMEGA: f64 = 0.25;
+/// The worst C over the paper's cases (the four flats of Fig. 13, 10–200 km/h, 25, 50 and
+/// 100 kN, against a run at 1/64 of the step; `docs/validation.md` §1.6): 1.4e-3 at
+/// h ω_max = 0.25, 7.4e-4 at 0.5, 6.5e-4 at 1. The largest is used, so that the step is
+/// sized from the constant of the smallest steps, where loss of contact lowers the order.
+pub const PEAK_ERROR_CONSTANT: f64 = 1.4e-3;
+
+/// The automatic step is this fraction of 1/ω_max: (tolerance/C)^{1/4} =
+/// ([`PEAK_FORCE_TOLERANCE`]/[`PEAK_ERROR_CONSTANT`])^{1/4} = 0.517, to one figure (tested).
+/// Band levels ask for a finer step where they reach high frequencies
+/// ([`crate::study::accurate_step_for`]).
+pub const STEP_PER_INVERSE_OMEGA: f64 = 0.5;
 
 /// The largest stable step and what sets it.
 #[derive(Debug, Clone, PartialEq)]
@@ -83,7 +93,8 @@ pub fn stability_limit(system: &CoupledSystem, force: f64) -> Result<StabilityLi
     })
 }
 
-/// The automatic step [s]: [`STEP_PER_INVERSE_OMEGA`] / ω_max at the static load.
+/// The automatic step [s]: [`STEP_PER_INVERSE_OMEGA`] / ω_max at the static load, the step
+/// for a peak force to [`PEAK_FORCE_TOLERANCE`].
 ///
 /// # Errors
 /// As for [`stability_limit`].
@@ -140,6 +151,13 @@ fn ray_limit(direction: Complex64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_automatic_step_is_sized_from_the_tolerance() {
+        let sized = (PEAK_FORCE_TOLERANCE / PEAK_ERROR_CONSTANT).powf(0.25);
+        // At most the sized fraction, and within 10 % of it (one figure).
+        assert!(STEP_PER_INVERSE_OMEGA <= sized && STEP_PER_INVERSE_OMEGA > 0.9 * sized);
+    }
 
     #[test]
     fn rk4_region_on_the_axes() {

@@ -16,7 +16,7 @@ use crate::units::Unit;
 /// 20 million steps take about 1.3 s of CPU for the reference case (8 states, about 63 ns a
 /// step measured, history included) and some seconds for the largest systems, and a history
 /// kept of that many steps holds 20 × 10⁶ × 56 B = 1.12 GB: as much as a run on an ordinary
-/// machine should take without being asked. The reference run takes 24 500 steps, and one
+/// machine should take without being asked. The reference run takes 29 400 steps, and one
 /// revolution at the lowest plausible speed (1 km/h) with its automatic step about 2 million.
 pub const DEFAULT_MAX_STEPS: u64 = 20_000_000;
 

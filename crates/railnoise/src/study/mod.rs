@@ -57,8 +57,8 @@ pub use noise::{
     SENSITIVITY_PAD_FACTORS,
 };
 pub use outcome::{
-    largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
-    OVERALL_BAND_RANGE_HZ,
+    accurate_step_for, largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
+    BAND_STEP_PRODUCT, BAND_TOLERANCE_DB, OVERALL_BAND_RANGE_HZ,
 };
 pub use radiation::{radiation_bands, rail_radiation, sleeper_radiation};
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};

@@ -71,7 +71,7 @@ pub struct CaseOutcome {
 }
 
 /// Runs a case at a speed [m/s] with its own options and computes its spectra in `bands`;
-/// the automatic step is capped so that the history resolves them ([`resolving`]).
+/// the automatic step is capped for their levels ([`resolving`]).
 ///
 /// # Errors
 /// As for [`resolving`], [`Case::run`] and [`CaseSpectra::of`].
@@ -106,11 +106,38 @@ pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
 
 /// The largest step [s] whose history resolves every band: 1/(2 f_upper) of the highest.
 pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
-    let upper = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
-    (upper > 0.0).then(|| 0.5 / upper)
+    highest_edge(bands).map(|upper| 0.5 / upper)
 }
 
-/// The case with its automatic step capped so that its history resolves `bands`.
+/// The product f_upper h of the highest band's upper edge and the step at which an automatic
+/// step gives band levels to [`BAND_TOLERANCE_DB`].
+///
+/// The levels' error comes from where contact is lost: there the Hertz force f ∝ δ^{3/2} has
+/// lines falling as ω^{−5/2}, and both RK4 across the event and the transform of its samples
+/// err by O((ωh)^{5/2}) (the kinks of x₀ are exact, [`crate::spectrum::SlopeJump`]; without
+/// loss of contact the error at the automatic step is below 1e-4 dB). By step halving over
+/// the 240 paper cases (Fig. 13's flats, 10–200 km/h, 25–100 kN; `tests/step_accuracy.rs`),
+/// the worst band error is 0.013 dB at f_upper h = 0.058 (the 10 kHz band, 5.2 µs), so at 0.05
+/// it is 0.013 × (0.05/0.058)^{5/2} ≈ 0.009 dB.
+pub const BAND_STEP_PRODUCT: f64 = 0.05;
+
+/// The tolerance of the band levels of a run at the automatic step [dB].
+pub const BAND_TOLERANCE_DB: f64 = 0.01;
+
+/// The largest automatic step [s] for band levels to [`BAND_TOLERANCE_DB`] up to the highest
+/// band: [`BAND_STEP_PRODUCT`]/f_upper.
+pub fn accurate_step_for(bands: &[Band]) -> Option<f64> {
+    highest_edge(bands).map(|upper| BAND_STEP_PRODUCT / upper)
+}
+
+fn highest_edge(bands: &[Band]) -> Option<f64> {
+    let upper = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
+    (upper > 0.0).then_some(upper)
+}
+
+/// The case with its automatic step capped so that its history resolves `bands`, with their
+/// levels to [`BAND_TOLERANCE_DB`] ([`accurate_step_for`]); a step the user gave must resolve
+/// them ([`largest_step_for`]), and is otherwise kept.
 ///
 /// # Errors
 /// [`Error::TimeStepTooCoarseForBands`] for a stable user step too coarse for them; a system
@@ -138,6 +165,6 @@ pub fn resolving(case: &Case, bands: &[Band]) -> Result<Case> {
         }
     }
     let mut case = case.clone();
-    case.options.max_automatic_step = Some(largest);
+    case.options.max_automatic_step = accurate_step_for(bands);
     Ok(case)
 }
