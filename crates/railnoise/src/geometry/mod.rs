@@ -149,6 +149,10 @@ pub struct PlacedDefect {
 pub struct WheelTrajectory {
     circumference: f64,
     defects: Vec<PlacedDefect>,
+    /// Rolled distances (after, before) between which x₀ is zero: from the end of the last
+    /// defect to where the first reappears (the end of the revolution, or earlier for a defect
+    /// that reaches back before s = 0).
+    quiet: (f64, f64),
 }
 
 impl WheelTrajectory {
@@ -190,8 +194,12 @@ impl WheelTrajectory {
                 ));
             }
         }
+        let ends = |pick: fn(&PlacedDefect) -> f64| defects.iter().map(pick);
+        let last_end = ends(|p| p.position + p.defect.extent().1).fold(0.0, f64::max);
+        let first_start = ends(|p| p.position + p.defect.extent().0).fold(0.0, f64::min);
         let trajectory = WheelTrajectory {
             circumference,
+            quiet: (last_end, circumference + first_start),
             defects,
         };
         trajectory.check_overlaps()?;
@@ -225,6 +233,10 @@ impl WheelTrajectory {
     /// As [`WheelTrajectory::at`] for 0 ≤ s ≤ 2πr, without the division that wraps s.
     #[inline]
     pub fn at_within_revolution(&self, s: f64) -> (f64, f64) {
+        // Most of an integrated revolution lies after the defects, where x₀ is zero.
+        if s > self.quiet.0 && s < self.quiet.1 {
+            return (0.0, 0.0);
+        }
         let mut total = (0.0, 0.0);
         for placed in &self.defects {
             let (start, end) = placed.defect.extent();

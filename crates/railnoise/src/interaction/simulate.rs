@@ -393,11 +393,14 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         let n = self.grid.steps_per_revolution;
         let h = self.grid.step;
         let mut monitor = ImpactMonitor::new(self.simulator.system.static_load);
-        let mut history = record.then(|| TimeHistory::with_capacity(n));
+        let closed_form = record && self.simulator.options.closed_form_tail;
+        // A run that stops at its settled tail records a fraction of the revolution: room for
+        // the first 2¹⁵ samples, then the history grows as it needs.
+        let capacity = if closed_form { n.min(1 << 15) } else { n };
+        let mut history = record.then(|| TimeHistory::with_capacity(capacity));
         let mut range = self.kernel.zero();
         let mut rate = self.kernel.zero();
         let settle_after = self.trajectory.end_of_defects() / self.grid.speed;
-        let closed_form = record && self.simulator.options.closed_form_tail;
         let mut tail = None;
         let mut next_break = 0;
         let mut input = self.input(0.0);

@@ -27,6 +27,20 @@ thread_local! {
     static PLANS: RefCell<Vec<Arc<dyn RealToComplex<f64>>>> = const { RefCell::new(Vec::new()) };
 }
 
+/// The buffers of a transform, kept per thread: a revolution's record is some 10⁵ samples, and
+/// fresh buffers of that size come from the system as untouched pages, whose first writes
+/// cost more than the transform.
+#[derive(Default)]
+struct Scratch {
+    input: Vec<f64>,
+    output: Vec<Complex64>,
+    work: Vec<Complex64>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
 /// A forward real transform of length n, from this thread's kept plans if one fits.
 fn plan(n: usize) -> Arc<dyn RealToComplex<f64>> {
     PLANS.with(|plans| {
@@ -151,19 +165,34 @@ impl LineSpectrum {
                 ),
             });
         }
-        let mut input = vec![0.0; n];
-        input[..recorded.len()].copy_from_slice(recorded);
-        kinks::subtract(&mut input, period, kinks);
-        let mut output = transform(&mut input);
         let limit = limit.min(0.5 / time_step);
-        let count = ((limit * period).floor() as usize + 1).min(output.len());
-        kinks::add_lines(&mut output[..count], n, period, kinks);
-        let zero = Complex64::new(0.0, 0.0);
-        let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
-        let lines = (0..count).map(|m| rms_line(output[m] + rest(m), m, n));
+        let lines = SCRATCH.with(|scratch| {
+            let Scratch {
+                input,
+                output,
+                work,
+            } = &mut *scratch.borrow_mut();
+            input.clear();
+            input.extend_from_slice(recorded);
+            input.resize(n, 0.0);
+            kinks::subtract(input, period, kinks);
+            let transform = plan(n);
+            output.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
+            work.resize(transform.get_scratch_len(), Complex64::new(0.0, 0.0));
+            transform
+                .process_with_scratch(input, output, work)
+                .expect("buffers sized for the plan");
+            let count = ((limit * period).floor() as usize + 1).min(output.len());
+            kinks::add_lines(&mut output[..count], n, period, kinks);
+            let zero = Complex64::new(0.0, 0.0);
+            let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
+            (0..count)
+                .map(|m| rms_line(output[m] + rest(m), m, n))
+                .collect()
+        });
         Ok(LineSpectrum {
             fundamental: 1.0 / period,
-            lines: lines.collect(),
+            lines,
             upper_limit: limit,
         })
     }
