@@ -8,26 +8,19 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::contact::ContactLaw;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::geometry::WheelTrajectory;
-use crate::interaction::kernel::{
-    ContactState, Dynamic, Fixed, HertzLaw, Kernel, Law, LinearLaw, Shape,
-};
-use crate::interaction::monitor::{ContactSample, ImpactMonitor};
+use crate::interaction::revolution::{revolution_count, with_shape, Grid};
 use crate::interaction::settle::SettleBound;
 use crate::interaction::tail::SettledTail;
 use crate::interaction::work::check_limit;
 use crate::interaction::CoupledSystem;
 use crate::interaction::ImpactSummary;
+use crate::interaction::TimeHistory;
 use crate::interaction::{
     automatic_time_step, fft_friendly_count, stability_limit, WorkEstimate, DEFAULT_MAX_STEPS,
 };
-use crate::interaction::{InputKink, TimeHistory};
 use crate::units::{require_positive, Unit};
-
-/// Steps between two checks of whether the response has settled.
-const SETTLE_CHECK_INTERVAL: usize = 64;
 
 /// How many revolutions to integrate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -132,11 +125,11 @@ pub struct ImpactResponse {
 /// so that a sweep pays for it once.
 #[derive(Debug, Clone)]
 pub struct Simulator {
-    system: CoupledSystem,
-    options: SimulationOptions,
+    pub(super) system: CoupledSystem,
+    pub(super) options: SimulationOptions,
     target_step: f64,
-    equilibrium: Vec<f64>,
-    settle: Option<SettleBound>,
+    pub(super) equilibrium: Vec<f64>,
+    pub(super) settle: Option<SettleBound>,
 }
 
 impl Simulator {
@@ -204,6 +197,16 @@ impl Simulator {
     /// anything is allocated); a user step beyond the stability limit at the run's peak force;
     /// divergence; no periodic state within the allowed revolutions.
     pub fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
+        let grid = self.grid(trajectory, speed)?;
+        let response = with_shape(self, trajectory, grid)?;
+        self.checked(response, grid)
+    }
+
+    /// The grid of a run at a speed [m/s].
+    ///
+    /// # Errors
+    /// A non-positive speed; more steps than [`SimulationOptions::max_steps`].
+    fn grid(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<Grid> {
         require_positive("speed", speed, Unit::M_PER_S)?;
         let period = trajectory.circumference() / speed;
         let steps_per_revolution = self.work(period).within(
@@ -212,12 +215,18 @@ impl Simulator {
             self.target_step,
             self.options.time_step.is_none(),
         )?;
-        let grid = Grid {
+        Ok(Grid {
             speed,
             step: period / steps_per_revolution as f64,
             steps_per_revolution,
-        };
-        let response = with_shape(self, trajectory, grid)?;
+        })
+    }
+
+    /// A response whose user step was stable at its peak force.
+    ///
+    /// # Errors
+    /// A user step beyond the stability limit at the run's peak force.
+    fn checked(&self, response: ImpactResponse, grid: Grid) -> Result<ImpactResponse> {
         if self.options.time_step.is_some() {
             let peak = response.summary.peak_force.max(self.system.static_load);
             stability_limit(&self.system, peak)?.check(grid.step)?;
@@ -240,374 +249,11 @@ pub fn simulate(
     Simulator::new(system.clone(), options.clone())?.run(trajectory, speed)
 }
 
-/// Runs with the kernel specialised to the system's sizes where one is compiled in, for the
-/// Hertz law; the linear contact spring (a check of the frequency-domain model) runs with
-/// run-time sizes.
-fn with_shape(
-    simulator: &Simulator,
-    trajectory: &WheelTrajectory,
-    grid: Grid,
-) -> Result<ImpactResponse> {
-    let system = &simulator.system;
-    let dynamic = Dynamic {
-        masses: system.mass_count(),
-        order: system.track.order(),
-    };
-    let hertz = match system.contact {
-        ContactLaw::Hertz(hertz) => HertzLaw {
-            constant: hertz.constant,
-        },
-        ContactLaw::Linear { stiffness } => {
-            let law = LinearLaw { stiffness };
-            return Run::new(simulator, trajectory, grid, dynamic, law).revolutions();
-        }
-    };
-    macro_rules! shapes {
-        ($(($m:literal, $t:literal)),*) => {
-            match (system.mass_count(), system.track.order()) {
-                $(($m, $t) => Run::new(simulator, trajectory, grid, Fixed::<$m, $t, { 2 * $m + $t }>, hertz).revolutions(),)*
-                _ => Run::new(simulator, trajectory, grid, dynamic, hertz).revolutions(),
-            }
-        };
-    }
-    shapes!(
-        (2, 4),
-        (3, 4),
-        (1, 4),
-        (2, 6),
-        (2, 8),
-        (2, 10),
-        (3, 6),
-        (3, 8),
-        (3, 10)
-    )
-}
-
-/// The uniform output grid of a run.
-#[derive(Debug, Clone, Copy)]
-struct Grid {
-    speed: f64,
-    step: f64,
-    steps_per_revolution: usize,
-}
-
-/// The state of one run.
-struct Run<'a, S: Shape, L: Law> {
-    kernel: Kernel<S, L>,
-    simulator: &'a Simulator,
-    trajectory: &'a WheelTrajectory,
-    grid: Grid,
-    /// Rolled distances of the input's kinks within a revolution, sorted.
-    breakpoints: Vec<f64>,
-    steps: usize,
-}
-
-/// What one revolution produced.
-struct Revolution<S: Shape> {
-    summary: ImpactSummary,
-    history: Option<TimeHistory>,
-    /// Largest deviation of each state from equilibrium during the revolution.
-    range: S::State,
-    /// The closed-form rest of the revolution, if the run stopped for it.
-    tail: Option<SettledTail>,
-}
-
-impl<'a, S: Shape, L: Law> Run<'a, S, L> {
-    fn new(
-        simulator: &'a Simulator,
-        trajectory: &'a WheelTrajectory,
-        grid: Grid,
-        shape: S,
-        law: L,
-    ) -> Self {
-        Run {
-            kernel: Kernel::new(&simulator.system, shape, law),
-            simulator,
-            trajectory,
-            grid,
-            breakpoints: trajectory.breakpoints(),
-            steps: 0,
-        }
-    }
-
-    fn revolutions(mut self) -> Result<ImpactResponse> {
-        let options = &self.simulator.options;
-        let count = revolution_count(&options.revolutions);
-        let tolerance = match options.revolutions {
-            Revolutions::Count(_) => None,
-            Revolutions::UntilPeriodic { tolerance, .. } => Some(tolerance),
-        };
-        // A defect that wraps round to the end of the revolution leaves no quiet end to stop in.
-        let settle = if count == 1 && self.trajectory.quiet_after_defects() {
-            self.simulator.settle.as_ref()
-        } else {
-            None
-        };
-        // The change over a revolution needs the range of each state; a single revolution
-        // does without (and reports NaN).
-        let track_range = tolerance.is_some() || count > 1;
-        let mut y = self.kernel.state_from(&self.simulator.equilibrium);
-        for revolution in 0..count {
-            let last = revolution + 1 == count;
-            let record = options.record_history && (last || tolerance.is_some());
-            let start = y;
-            let outcome = self.revolution(&mut y, record, track_range, settle)?;
-            let tail = outcome.tail;
-            let change = relative_change(
-                start.as_ref(),
-                y.as_ref(),
-                outcome.range.as_ref(),
-                self.kernel.len(),
-            );
-            let periodic = tolerance.is_some_and(|tol| revolution > 0 && change <= tol);
-            if let (Some(tol), true, false) = (tolerance, last, periodic) {
-                return Err(Error::NotPeriodic {
-                    revolutions: count,
-                    change,
-                    tolerance: tol,
-                });
-            }
-            if last || periodic {
-                return Ok(ImpactResponse {
-                    summary: outcome.summary,
-                    history: outcome.history,
-                    time_step: self.grid.step,
-                    revolutions: revolution + 1,
-                    periodic_change: if track_range { change } else { f64::NAN },
-                    steps: self.steps,
-                    tail,
-                });
-            }
-        }
-        unreachable!("the loop returns on its last revolution")
-    }
-
-    /// Integrates one revolution from y (updated in place).
-    fn revolution(
-        &mut self,
-        y: &mut S::State,
-        record: bool,
-        track_range: bool,
-        settle: Option<&SettleBound>,
-    ) -> Result<Revolution<S>> {
-        let n = self.grid.steps_per_revolution;
-        let h = self.grid.step;
-        let mut monitor = ImpactMonitor::new(self.simulator.system.static_load);
-        let closed_form = record && self.simulator.options.closed_form_tail;
-        // A run that stops at its settled tail records a fraction of the revolution: room for
-        // the first 2¹⁵ samples, then the history grows as it needs.
-        let capacity = if closed_form { n.min(1 << 15) } else { n };
-        let mut history = record.then(|| TimeHistory::with_capacity(capacity));
-        let mut range = self.kernel.zero();
-        let mut rate = self.kernel.zero();
-        let settle_after = self.trajectory.end_of_defects() / self.grid.speed;
-        let mut tail = None;
-        let mut next_break = 0;
-        let mut input = self.input(0.0);
-        for k in 0..=n {
-            let t = k as f64 * h;
-            let contact = self.kernel.derivative(y, input.0, &mut rate);
-            let sample = self.sample(t, &contact, &rate, input.1);
-            monitor.push(sample);
-            if !(contact.force.is_finite() && sample.compression_rate.is_finite()) {
-                return Err(Error::Diverged {
-                    time_ms: t * 1e3,
-                    what: "the contact force".to_string(),
-                });
-            }
-            if k == n {
-                break;
-            }
-            let checked =
-                t > settle_after && k % SETTLE_CHECK_INTERVAL == 0 && contact.compression > 0.0;
-            if let (Some(bound), true, true) = (settle, closed_form, checked) {
-                let (peak, minimum) = monitor.extremes();
-                tail = bound.tail(&y.as_ref()[..self.kernel.len()], peak, minimum, k, n, h);
-                if tail.is_some() {
-                    break;
-                }
-            }
-            if let Some(history) = history.as_mut() {
-                record_sample(history, t, &contact, input.0);
-            }
-            if track_range {
-                self.widen(&mut range, y);
-            }
-            if let (Some(bound), false, true) = (settle, closed_form, checked) {
-                let (peak, minimum) = monitor.extremes();
-                if bound.settled(&y.as_ref()[..self.kernel.len()], peak, minimum) {
-                    break;
-                }
-            }
-            let kinks = history.as_mut().map(|h| &mut h.kinks);
-            let start = (contact.stiffness, t);
-            input = self.advance(y, &rate, start, &mut next_break, &mut monitor, kinks)?;
-            self.steps += 1;
-        }
-        Ok(Revolution {
-            summary: monitor.finish(),
-            history,
-            range,
-            tail,
-        })
-    }
-
-    fn widen(&self, range: &mut S::State, y: &S::State) {
-        let (range, y) = (range.as_mut(), y.as_ref());
-        for (i, equilibrium) in self.simulator.equilibrium.iter().enumerate() {
-            range[i] = range[i].max((y[i] - equilibrium).abs());
-        }
-    }
-
-    /// Input x₀ and its rate ẋ₀ at time t within the revolution.
-    #[inline(always)]
-    fn input(&self, t: f64) -> (f64, f64) {
-        let (value, slope) = self.trajectory.at_within_revolution(self.grid.speed * t);
-        (value, slope * self.grid.speed)
-    }
-
-    #[inline(always)]
-    fn sample(
-        &self,
-        time: f64,
-        contact: &ContactState,
-        rate: &S::State,
-        input_rate: f64,
-    ) -> ContactSample {
-        let compression_rate = self.kernel.compression_rate(rate, input_rate);
-        ContactSample {
-            time,
-            force: contact.force,
-            force_rate: self.kernel.force_rate(contact, compression_rate),
-            compression: contact.compression,
-            compression_rate,
-        }
-    }
-
-    /// One output step from t, split at any kink of the input inside it. The monitor sees the
-    /// contact at each kink crossed, and each (or one met at t, where the contact's tangent
-    /// stiffness is `stiffness`) is noted in `kinks`. Returns the input at the end of the step.
-    ///
-    /// # Errors
-    /// [`Error::Diverged`] for a non-finite contact force at a kink.
-    #[inline(always)]
-    fn advance(
-        &self,
-        y: &mut S::State,
-        rate: &S::State,
-        (stiffness, t): (f64, f64),
-        next_break: &mut usize,
-        monitor: &mut ImpactMonitor,
-        mut kinks: Option<&mut Vec<InputKink>>,
-    ) -> Result<(f64, f64)> {
-        let h = self.grid.step;
-        let end = t + h;
-        let mut from = t;
-        let mut split_rate: Option<S::State> = None;
-        while let Some(&distance) = self.breakpoints.get(*next_break) {
-            let kink = distance / self.grid.speed;
-            if kink <= from + 1e-9 * h {
-                if let (Some(kinks), true) = (kinks.as_deref_mut(), kink >= from - 1e-9 * h) {
-                    kinks.push(self.kink(distance, from, stiffness));
-                }
-                *next_break += 1;
-                continue;
-            }
-            if kink >= end - 1e-9 * h {
-                break;
-            }
-            self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, kink - from);
-            from = kink;
-            let mut fresh = self.kernel.zero();
-            let contact = self.kernel.derivative(y, self.input(from).0, &mut fresh);
-            let kink = self.kink(distance, from, contact.stiffness);
-            self.monitor_kink(monitor, &contact, &fresh, distance, from)?;
-            if let Some(kinks) = kinks.as_deref_mut() {
-                kinks.push(kink);
-            }
-            split_rate = Some(fresh);
-            *next_break += 1;
-        }
-        Ok(self.rk4(y, split_rate.as_ref().unwrap_or(rate), from, end - from))
-    }
-
-    /// Shows the monitor the contact at a kink of x₀ at rolled distance s, time t, with x₀'s
-    /// rate on either side of it.
-    fn monitor_kink(
-        &self,
-        monitor: &mut ImpactMonitor,
-        contact: &ContactState,
-        rate: &S::State,
-        distance: f64,
-        time: f64,
-    ) -> Result<()> {
-        let hair = 1e-9 * self.trajectory.circumference();
-        let side = |s: f64| {
-            let input_rate = self.trajectory.at_within_revolution(s).1 * self.grid.speed;
-            self.sample(time, contact, rate, input_rate)
-        };
-        let (before, after) = (side(distance - hair), side(distance + hair));
-        if !(contact.force.is_finite() && before.compression_rate.is_finite()) {
-            return Err(Error::Diverged {
-                time_ms: time * 1e3,
-                what: "the contact force".to_string(),
-            });
-        }
-        monitor.push_kink(before, after);
-        Ok(())
-    }
-
-    /// The kink of x₀ at rolled distance s, met at time t with the contact's tangent stiffness
-    /// there: the jump of ẋ₀ makes one of −k_t ẋ₀ in the force's rate (the state's rates are
-    /// continuous).
-    fn kink(&self, distance: f64, time: f64, stiffness: f64) -> InputKink {
-        let trajectory_jump = self.trajectory.slope_jump_at(distance) * self.grid.speed;
-        InputKink {
-            time,
-            trajectory_jump,
-            force_jump: -stiffness * trajectory_jump,
-        }
-    }
-
-    #[inline(always)]
-    fn rk4(&self, y: &mut S::State, k1: &S::State, t: f64, h: f64) -> (f64, f64) {
-        let mid = self.input(t + 0.5 * h).0;
-        let end = self.input(t + h);
-        self.kernel.step(y, k1, h, mid, end.0);
-        end
-    }
-}
-
-fn record_sample(history: &mut TimeHistory, time: f64, contact: &ContactState, x0: f64) {
-    history.time.push(time);
-    history.contact_force.push(contact.force);
-    history.wheel_displacement.push(contact.wheel_displacement);
-    history.wheel_velocity.push(contact.wheel_velocity);
-    history.rail_displacement.push(contact.rail_displacement);
-    history.trajectory.push(x0);
-    history.gap.push(-contact.compression);
-}
-
-/// Revolutions a run integrates at most: a count is at least one, and periodicity compares
-/// at least two.
-fn revolution_count(revolutions: &Revolutions) -> usize {
-    match *revolutions {
-        Revolutions::Count(n) => n.max(1),
-        Revolutions::UntilPeriodic { max, .. } => max.max(2),
-    }
-}
-
-/// Largest change of any state over a revolution relative to that state's range of motion.
-fn relative_change(start: &[f64], end: &[f64], range: &[f64], len: usize) -> f64 {
-    (0..len)
-        .map(|i| (end[i] - start[i]).abs() / range[i].max(f64::MIN_POSITIVE))
-        .fold(0.0, f64::max)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::contact::HertzContact;
+    use crate::error::Error;
     use crate::geometry::{Defect, ParabolicFlat};
     use crate::track::RationalReceptance;
     use crate::wheel::LumpedWheel;
