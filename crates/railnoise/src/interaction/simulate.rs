@@ -34,7 +34,8 @@ pub enum Revolutions {
     UntilPeriodic {
         /// Relative change of the state over a revolution that counts as periodic.
         tolerance: f64,
-        /// Most revolutions to try before giving up with [`Error::NotPeriodic`].
+        /// Most revolutions to try before giving up with
+        /// [`Error::NotPeriodic`](crate::Error::NotPeriodic).
         max: usize,
     },
 }
@@ -64,7 +65,8 @@ pub struct SimulationOptions {
     pub max_automatic_step: Option<f64>,
     /// Most RK4 steps of a run, over all its revolutions (for
     /// [`Revolutions::UntilPeriodic`], over the most it may take); a run that would take
-    /// more is refused before it starts with [`Error::TooMuchWork`]. Default
+    /// more is refused before it starts with
+    /// [`Error::TooMuchWork`](crate::Error::TooMuchWork). Default
     /// [`DEFAULT_MAX_STEPS`](crate::interaction::DEFAULT_MAX_STEPS).
     pub max_steps: u64,
 }
