@@ -272,14 +272,21 @@ impl WheelTrajectory {
         points
     }
 
-    /// The jump of dx₀/dz₀ across rolled distance s [-]: the slope just after it minus just
-    /// before (zero where x₀ is smooth).
-    pub fn slope_jump_at(&self, s: f64) -> f64 {
+    /// dx₀/dz₀ [-] just before and just after rolled distance s (equal where x₀ is smooth).
+    pub fn slopes_around(&self, s: f64) -> (f64, f64) {
         // One-sided slopes a hair either side. Each piece of a defect is smooth, so they differ
         // from the limits by its curvature (of the order of 1/r) times the hair: 1e-8 of a
         // flat's slope jump.
         let hair = 1e-9 * self.circumference;
-        self.at_within_revolution(s + hair).1 - self.at_within_revolution(s - hair).1
+        let slope = |s: f64| self.at_within_revolution(s).1;
+        (slope(s - hair), slope(s + hair))
+    }
+
+    /// The jump of dx₀/dz₀ across rolled distance s [-]: the slope just after it minus just
+    /// before (zero where x₀ is smooth).
+    pub fn slope_jump_at(&self, s: f64) -> f64 {
+        let (before, after) = self.slopes_around(s);
+        after - before
     }
 
     /// Rolled distance at which the last defect ends, within the first revolution [m].

@@ -242,10 +242,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         let sample = self.sample(t, &contact, &state.rate, state.input.1);
         state.monitor.push(sample);
         if !(contact.force.is_finite() && sample.compression_rate.is_finite()) {
-            return Err(Error::Diverged {
-                time_ms: t * 1e3,
-                what: "the contact force".to_string(),
-            });
+            return Err(diverged(t));
         }
         if k == n {
             return Ok(None);
@@ -379,17 +376,11 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         distance: f64,
         time: f64,
     ) -> Result<()> {
-        let hair = 1e-9 * self.trajectory.circumference();
-        let side = |s: f64| {
-            let input_rate = self.trajectory.at_within_revolution(s).1 * self.grid.speed;
-            self.sample(time, contact, rate, input_rate)
-        };
-        let (before, after) = (side(distance - hair), side(distance + hair));
+        let (slope_before, slope_after) = self.trajectory.slopes_around(distance);
+        let side = |slope: f64| self.sample(time, contact, rate, slope * self.grid.speed);
+        let (before, after) = (side(slope_before), side(slope_after));
         if !(contact.force.is_finite() && before.compression_rate.is_finite()) {
-            return Err(Error::Diverged {
-                time_ms: time * 1e3,
-                what: "the contact force".to_string(),
-            });
+            return Err(diverged(time));
         }
         monitor.push_kink(before, after);
         Ok(())
@@ -413,6 +404,14 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         let end = self.input(t + h);
         self.kernel.step(y, k1, h, mid, end.0);
         end
+    }
+}
+
+/// A contact force that is no longer finite at time t [s].
+fn diverged(time: f64) -> Error {
+    Error::Diverged {
+        time_ms: time * 1e3,
+        what: "the contact force".to_string(),
     }
 }
 

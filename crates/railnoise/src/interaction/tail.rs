@@ -57,24 +57,31 @@ impl SettledTail {
     /// The tail's part of line m of the revolution's discrete Fourier transform,
     /// Σ_{k=k_s}^{N−1} f_k e^{−2πimk/N} [N].
     pub fn force_dft(&self, m: usize) -> Complex64 {
-        self.force_dft_from(m, 1)[0]
+        self.force_dft_from(m, 1, &self.decays())[0]
     }
 
     /// [`SettledTail::force_dft`] of the lines 0 … count − 1.
     pub fn force_dft_lines(&self, count: usize) -> Vec<Complex64> {
+        let decays = self.decays();
         let mut lines = Vec::with_capacity(count);
         // Each block starts from exact unit phasors and steps through its lines by products,
         // so that the rounding of the products never accumulates over more than a block.
         const BLOCK: usize = 512;
         for first in (0..count).step_by(BLOCK) {
-            lines.extend(self.force_dft_from(first, BLOCK.min(count - first)));
+            lines.extend(self.force_dft_from(first, BLOCK.min(count - first), &decays));
         }
         lines
     }
 
+    /// Each mode's amplification over the whole tail, zᵢ^{N − k_s}.
+    fn decays(&self) -> Vec<Complex64> {
+        let len = (self.samples - self.start) as f64;
+        self.modes.iter().map(|(_, z)| z.powf(len)).collect()
+    }
+
     /// Lines first … first + count − 1 by recurrences on the unit phasors: no transcendental
     /// function per line.
-    fn force_dft_from(&self, first: usize, count: usize) -> Vec<Complex64> {
+    fn force_dft_from(&self, first: usize, count: usize, decays: &[Complex64]) -> Vec<Complex64> {
         let n = self.samples;
         let len = n - self.start;
         let unit =
@@ -86,7 +93,6 @@ impl SettledTail {
             unit(first * self.start % n),
         );
         let (step, step_len, step_start) = (unit(1), unit(len), unit(self.start));
-        let decays: Vec<Complex64> = self.modes.iter().map(|(_, z)| z.powf(len as f64)).collect();
         let mut lines = Vec::with_capacity(count);
         for m in first..first + count {
             let mean = if m.is_multiple_of(n) {
@@ -95,7 +101,7 @@ impl SettledTail {
                 (1.0 - w_len) / (1.0 - w)
             };
             let mut sum = self.load * mean;
-            for ((a, z), z_len) in self.modes.iter().zip(&decays) {
+            for ((a, z), z_len) in self.modes.iter().zip(decays) {
                 // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
                 sum += a * (1.0 - z_len * w_len) / (1.0 - z * w);
             }
