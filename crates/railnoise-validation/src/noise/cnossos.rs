@@ -93,43 +93,20 @@ pub(super) fn cnossos_claims(s: &mut Section, runs: &Runs) -> Result<()> {
         let ours_wheel = axle_db(p.wheel);
         ours.push((f, ours_track, ours_wheel));
         let (dt, dw) = (ours_track - at(&track, f), ours_wheel - at(&vehicle, f));
-        let within = Criterion::Interval {
-            low: -5.0,
-            high: 5.0,
-        };
-        let why = "CNOSSOS's transfer functions are generic: ±5 dB";
-        let mut t = Claim::new(
+        claims.push(within_5_db(
             track_id,
             "CNOSSOS-EU L_H,TR",
             format!("{f} Hz: track within 5 dB of CNOSSOS (monoblock, medium pad)"),
-        )
-        .judged(
-            dt,
-            format!("{ours_track:.1} dB, {dt:+.1} dB"),
-            within,
-            " dB",
-            why,
-        );
-        if TRACK_BELOW.contains(&f) {
-            t = t.known_disagreement(TRACK_BELOW_WHY);
-        }
-        let mut w = Claim::new(
+            (ours_track, dt),
+            TRACK_BELOW.contains(&f).then_some(TRACK_BELOW_WHY),
+        ));
+        claims.push(within_5_db(
             wheel_id,
             "CNOSSOS-EU L_H,VEH",
             format!("{f} Hz: wheel within 5 dB of CNOSSOS (920 mm)"),
-        )
-        .judged(
-            dw,
-            format!("{ours_wheel:.1} dB, {dw:+.1} dB"),
-            within,
-            " dB",
-            why,
-        );
-        if WHEEL_BELOW.contains(&f) {
-            w = w.known_disagreement(WHEEL_BELOW_WHY);
-        }
-        claims.push(t);
-        claims.push(w);
+            (ours_wheel, dw),
+            WHEEL_BELOW.contains(&f).then_some(WHEEL_BELOW_WHY),
+        ));
     }
     let dominant = |low: f64, high: f64, track_louder: bool| -> (bool, String) {
         let cells: Vec<String> = ours
@@ -167,4 +144,29 @@ pub(super) fn cnossos_claims(s: &mut Section, runs: &Runs) -> Result<()> {
          the paper's); those bands are not compared.\n",
     );
     Ok(())
+}
+
+/// A band's level [dB] and its difference from CNOSSOS-EU [dB], judged within ±5 dB, with the
+/// reason it is known to fall outside where it does.
+fn within_5_db(
+    id: &'static str,
+    source: &'static str,
+    statement: String,
+    (ours, difference): (f64, f64),
+    known: Option<&'static str>,
+) -> Claim {
+    let claim = Claim::new(id, source, statement).judged(
+        difference,
+        format!("{ours:.1} dB, {difference:+.1} dB"),
+        Criterion::Interval {
+            low: -5.0,
+            high: 5.0,
+        },
+        " dB",
+        "CNOSSOS's transfer functions are generic: ±5 dB",
+    );
+    match known {
+        Some(why) => claim.known_disagreement(why),
+        None => claim,
+    }
 }

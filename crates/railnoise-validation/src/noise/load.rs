@@ -33,6 +33,17 @@ pub(super) fn load_claims(s: &mut Section, runs: &Runs) -> Result<()> {
     let roughness_why =
         "the paper's 0.7 dB ± 0.5 dB at every speed, its figure read by eye; the filter held at \
          100 kN, so that only the contact stiffness changes, as the paper says";
+    let half_load = |id: &'static str, filter: &str, changes: &[f64]| {
+        Claim::new(
+            id,
+            "section 6.2",
+            format!(
+                "rolling noise changes by only 0.7 dB between 50 and 100 kN, due to the contact \
+                 stiffness ({filter} filter held)"
+            ),
+        )
+        .holds(within(changes), text(changes), roughness_why)
+    };
     s.claims(vec![
         Claim::new(
             "5.2-rounded-flat-half-load",
@@ -53,20 +64,8 @@ pub(super) fn load_claims(s: &mut Section, runs: &Runs) -> Result<()> {
             " dB",
             "\"about 3 dB\" taken as ±1 dB, the spread of the paper's curves read by eye",
         ),
-        Claim::new(
-            "5.2-roughness-half-load",
-            "section 6.2",
-            "rolling noise changes by only 0.7 dB between 50 and 100 kN, due to the contact \
-             stiffness (analytic filter held)",
-        )
-        .holds(within(&ca), text(&ca), roughness_why),
-        Claim::new(
-            "5.2-roughness-half-load-cnossos",
-            "section 6.2",
-            "rolling noise changes by only 0.7 dB between 50 and 100 kN, due to the contact \
-             stiffness (CNOSSOS filter held)",
-        )
-        .holds(within(&cc), text(&cc), roughness_why),
+        half_load("5.2-roughness-half-load", "analytic", &ca),
+        half_load("5.2-roughness-half-load-cnossos", "CNOSSOS", &cc),
     ]);
     let smallest = {
         let i = (0..drops.len())

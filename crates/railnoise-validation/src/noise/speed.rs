@@ -52,6 +52,23 @@ pub(super) fn speed_claims(s: &mut Section, runs: &Runs) -> Result<()> {
             format!("not louder at {}", cells.join(", "))
         }
     };
+    // The flat louder than the roughness in every band above 100 Hz, with one filter or the
+    // other.
+    let louder_in_bands = |id: &'static str, filter: &str, quieter: &[(f64, f64)]| {
+        Claim::new(
+            id,
+            "section 6.2, Fig. 20",
+            format!(
+                "the new 2 mm flat is louder than the roughness in all frequency bands (above 100 \
+                 Hz, 30–120 km/h, {filter} filter)"
+            ),
+        )
+        .holds(
+            quieter.is_empty(),
+            listed(quieter),
+            "\"exceeds\": any margin, band total power",
+        )
+    };
     let range_why = "the paper's \"approximately\" taken as ±5 dB/decade";
     // The flat's slope against the roughness's, with one filter or the other.
     let less_steep = |id: &'static str, filter: &str, difference: f64| {
@@ -178,29 +195,8 @@ pub(super) fn speed_claims(s: &mut Section, runs: &Runs) -> Result<()> {
             " dB",
             "\"exceeds\": any margin",
         ),
-        Claim::new(
-            "5.1-flat-louder-bands",
-            "section 6.2, Fig. 20",
-            "the new 2 mm flat is louder than the roughness in all frequency bands (above 100 \
-             Hz, 30–120 km/h, analytic filter)",
-        )
-        .holds(
-            q_analytic.is_empty(),
-            listed(&q_analytic),
-            "\"exceeds\": any margin, band total power",
-        ),
-        Claim::new(
-            "5.1-flat-louder-bands-cnossos",
-            "section 6.2, Fig. 20",
-            "the new 2 mm flat is louder than the roughness in all frequency bands (above 100 \
-             Hz, 30–120 km/h, CNOSSOS filter)",
-        )
-        .holds(
-            q_cnossos.is_empty(),
-            listed(&q_cnossos),
-            "\"exceeds\": any margin, band total power",
-        )
-        .known_disagreement(
+        louder_in_bands("5.1-flat-louder-bands", "analytic", &q_analytic),
+        louder_in_bands("5.1-flat-louder-bands-cnossos", "CNOSSOS", &q_cnossos).known_disagreement(
             "only in the 8 and 10 kHz bands at the lowest speeds: wavelengths of 1–3 mm, where \
              A3 levels off near −30 dB while the cast-iron roughness stays at +3.1 dB, above \
              the wheel's 6 kHz modal basis; with the analytic filter the flat is louder in every \
