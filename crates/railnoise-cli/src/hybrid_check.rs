@@ -7,10 +7,10 @@ use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::hybrid::{HybridCase, HybridComparison};
 use railnoise::paper;
-use railnoise::study::{hybrid_case_of, hybrid_models_of, hybrid_study};
+use railnoise::study::{hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 use railnoise_plot::{grid_plot, hybrid_plot};
 
-use crate::load::{load, located};
+use crate::load::{load_from, located, ScenarioText};
 use crate::output::Outputs;
 use crate::say;
 use crate::spectra::cell;
@@ -22,13 +22,46 @@ const JUDGED_RANGE_HZ: [f64; 2] = [25.0, 5000.0];
 /// Runs the command: the Fig. 16 case (or the scenario's cases), or with `grid` the Fig. 17
 /// grid (with the scenario's models when a scenario is given), and writes the outputs to `out`.
 pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
-    let source = scenario.map_or_else(
-        || "the paper's cases".to_string(),
-        |p| p.display().to_string(),
-    );
+    let input = ScenarioText::read_optional(scenario)?;
+    if let (Some(input), true) = (&input, grid) {
+        say(format!(
+            "--grid: the 18 cases of Fig. 17 with the wheel, contact and track of {}; \
+             its own [[defect]] cases are not run",
+            input.source
+        ));
+    }
+    let (study, outputs) = hybrid_outputs(input.as_ref(), grid, true, true)?;
+    let written = outputs.write(out)?;
+    say(format!(
+        "{} against {} (direct integration)",
+        study.models.simple_wheel.name(),
+        study.models.modal_wheel.name()
+    ));
+    for c in &study.comparisons {
+        say(report(c));
+    }
+    for path in written {
+        say(format!("wrote {}", path.display()));
+    }
+    Ok(())
+}
+
+/// The study of `railnoise hybrid-check` and its files: `hybrid.csv` (`hybrid_grid.csv` with
+/// `grid`), and with `figures` the plot; `progress` shows a bar on standard error.
+///
+/// # Errors
+/// A scenario without a `[[defect]]`, or whose models or cases cannot be built; the first
+/// failing case.
+pub fn hybrid_outputs(
+    scenario: Option<&ScenarioText>,
+    grid: bool,
+    figures: bool,
+    progress: bool,
+) -> Result<(HybridStudy, Outputs)> {
+    let source = scenario.map_or_else(|| "the paper's cases".to_string(), |s| s.source.clone());
     let (models, cases) = match scenario {
-        Some(path) => {
-            let loaded = load(Some(path))?;
+        Some(input) => {
+            let loaded = load_from(Some(input))?;
             let first = loaded
                 .cases
                 .first()
@@ -37,11 +70,6 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
             // The scenario's [simulation] revolutions, when it sets them, run every case.
             let explicit = loaded.scenario.simulation.revolutions.is_some();
             let mut cases = if grid {
-                say(format!(
-                    "--grid: the 18 cases of Fig. 17 with the wheel, contact and track of {}; \
-                     its own [[defect]] cases are not run",
-                    loaded.source
-                ));
                 paper::fig17_grid()
             } else {
                 loaded
@@ -63,33 +91,26 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
         None if grid => (paper::hybrid_models(), paper::fig17_grid()),
         None => (paper::hybrid_models(), vec![paper::fig16_case()]),
     };
-    let progress = ProgressBar::new(cases.len() as u64).with_style(
+    let bar = if progress {
+        ProgressBar::new(cases.len() as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    let bar = bar.with_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed")
             .expect("the progress template is valid"),
     );
-    let study = located(&source, hybrid_study(models, &cases, &|| progress.inc(1)))?;
-    progress.finish_and_clear();
-    let mut outputs = Outputs::default();
-    let (stem, plot) = if grid {
-        ("hybrid_grid", grid_plot(&study)?)
-    } else {
-        ("hybrid", hybrid_plot(&study)?)
-    };
+    let study = located(&source, hybrid_study(models, &cases, &|| bar.inc(1)))?;
+    bar.finish_and_clear();
+    let mut outputs = Outputs::new(figures);
+    let stem = if grid { "hybrid_grid" } else { "hybrid" };
     outputs.add(&format!("{stem}.csv"), hybrid_csv(&study.comparisons)?);
-    outputs.add_figure(stem, plot);
-    let written = outputs.write(out)?;
-    say(format!(
-        "{} against {} (direct integration)",
-        study.models.simple_wheel.name(),
-        study.models.modal_wheel.name()
-    ));
-    for c in &study.comparisons {
-        say(report(c));
+    if grid {
+        outputs.add_figure_with(stem, || grid_plot(&study))?;
+    } else {
+        outputs.add_figure_with(stem, || hybrid_plot(&study))?;
     }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    Ok((study, outputs))
 }
 
 /// Worst |direct − hybrid| and the largest correction, over the paper's 25–5000 Hz.

@@ -30,6 +30,7 @@ mod report;
 mod run;
 mod spectra;
 mod sweep;
+pub mod tables;
 mod template;
 mod track;
 mod wheel;

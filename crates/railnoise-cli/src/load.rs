@@ -61,6 +61,45 @@ pub fn read_named(directory: &Path, key: &str, name: &str) -> Result<String, Str
     read_bounded(&full, MAX_NAMED_FILE_BYTES).map_err(fail)
 }
 
+/// A scenario's text, where it came from, and the directory the files it names are read from:
+/// a file read from disk, or text from elsewhere (the Python package's dictionaries).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScenarioText {
+    /// Where it came from, for messages and outputs (the path, for a file).
+    pub source: String,
+    /// The TOML.
+    pub text: String,
+    /// Where the files it names (profiles, modal data, roughness) are read from.
+    pub directory: PathBuf,
+}
+
+impl ScenarioText {
+    /// Reads a scenario file.
+    ///
+    /// # Errors
+    /// An [`InputError`] if it cannot be read.
+    pub fn read(path: &Path) -> Result<Self> {
+        Ok(ScenarioText {
+            source: path.display().to_string(),
+            text: read_scenario(path)?,
+            directory: path.parent().map(Path::to_path_buf).unwrap_or_default(),
+        })
+    }
+
+    /// Reads the scenario file at `path`, if one is given.
+    ///
+    /// # Errors
+    /// As [`ScenarioText::read`].
+    pub fn read_optional(path: Option<&Path>) -> Result<Option<Self>> {
+        path.map(Self::read).transpose()
+    }
+
+    /// Reads a file this scenario names under `key`, relative to its directory.
+    pub fn read_named(&self, key: &str, name: &str) -> Result<String, String> {
+        read_named(&self.directory, key, name)
+    }
+}
+
 /// A scenario and its cases.
 pub struct Loaded {
     /// Where it came from, for messages and outputs.
@@ -74,11 +113,14 @@ pub struct Loaded {
 /// Reads, parses and checks a scenario file, without building its cases; prints the warnings
 /// of values let through by `allow_out_of_range`.
 pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
-    let text = read_scenario(path)?;
-    let source = path.display().to_string();
-    let scenario = located(&source, Scenario::from_toml(&text))?;
-    warn(&located(&source, scenario.check())?);
-    Ok((source, scenario))
+    parse_scenario(&ScenarioText::read(path)?)
+}
+
+/// As [`load_scenario`], from text.
+pub fn parse_scenario(input: &ScenarioText) -> Result<(String, Scenario)> {
+    let scenario = located(&input.source, Scenario::from_toml(&input.text))?;
+    warn(&located(&input.source, scenario.check())?);
+    Ok((input.source.clone(), scenario))
 }
 
 /// Names the scenario an error came from, so that every message starts with the file.
@@ -102,22 +144,38 @@ pub fn load(path: Option<&Path>) -> Result<Loaded> {
     load_text(path, REFERENCE_SCENARIO, "built-in reference scenario")
 }
 
+/// As [`load`], from a scenario's text.
+pub fn load_from(input: Option<&ScenarioText>) -> Result<Loaded> {
+    load_input(input, REFERENCE_SCENARIO, "built-in reference scenario")
+}
+
 /// As [`load`], with `default` (named `default_name` in messages) for `None`.
 pub fn load_text(path: Option<&Path>, default: &str, default_name: &str) -> Result<Loaded> {
-    let (source, text, directory) = match path {
-        Some(path) => {
-            let text = read_scenario(path)?;
-            let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
-            (path.display().to_string(), text, directory)
+    let input = ScenarioText::read_optional(path)?;
+    load_input(input.as_ref(), default, default_name)
+}
+
+/// As [`load_text`], from a scenario's text.
+pub fn load_input(
+    input: Option<&ScenarioText>,
+    default: &str,
+    default_name: &str,
+) -> Result<Loaded> {
+    let built_in;
+    let input = match input {
+        Some(input) => input,
+        None => {
+            built_in = ScenarioText {
+                source: default_name.to_string(),
+                text: default.to_string(),
+                directory: PathBuf::new(),
+            };
+            &built_in
         }
-        None => (
-            default_name.to_string(),
-            default.to_string(),
-            PathBuf::new(),
-        ),
     };
-    let scenario = located(&source, Scenario::from_toml(&text))?;
-    let read_file = |name: &str| read_named(&directory, "file", name);
+    let source = input.source.clone();
+    let scenario = located(&source, Scenario::from_toml(&input.text))?;
+    let read_file = |name: &str| input.read_named("file", name);
     let cases = located(&source, scenario.cases(&read_file))?;
     let warnings: Vec<String> = cases.iter().flat_map(|c| c.warnings.clone()).collect();
     warn(&warnings);

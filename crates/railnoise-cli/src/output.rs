@@ -38,9 +38,18 @@ use crate::InputError;
 use railnoise_plot::Figure;
 
 /// Files to write, in memory until [`Outputs::write`].
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Outputs {
     files: Vec<(String, Vec<u8>)>,
+    /// Whether figures are drawn ([`Outputs::add_figure_with`]); tables only, for a caller
+    /// that wants the numbers (the Python package).
+    figures: bool,
+}
+
+impl Default for Outputs {
+    fn default() -> Self {
+        Outputs::new(true)
+    }
 }
 
 /// Where the bytes of one output file go: the disk, or in tests a disk that fills up.
@@ -62,6 +71,35 @@ impl Sink for Disk {
 }
 
 impl Outputs {
+    /// No files yet; `figures`: whether [`Outputs::add_figure_with`] draws its figures.
+    pub fn new(figures: bool) -> Self {
+        Outputs {
+            files: Vec::new(),
+            figures,
+        }
+    }
+
+    /// The files, by name, in the order they were added.
+    pub fn into_files(self) -> Vec<(String, Vec<u8>)> {
+        self.files
+    }
+
+    /// Adds the figure `draw` makes, as [`Outputs::add_figure`], unless these outputs are
+    /// tables only (then it is not drawn).
+    ///
+    /// # Errors
+    /// The figure's.
+    pub fn add_figure_with(
+        &mut self,
+        stem: &str,
+        draw: impl FnOnce() -> Result<Figure>,
+    ) -> Result<()> {
+        if self.figures {
+            self.add_figure(stem, draw()?);
+        }
+        Ok(())
+    }
+
     /// Adds a file; `name` is a plain file name, without a directory.
     pub fn add(&mut self, name: &str, contents: impl Into<Vec<u8>>) {
         debug_assert!(!name.contains(std::path::is_separator) && !name.starts_with('.'));

@@ -8,7 +8,7 @@ use railnoise::study::{sweep as run_sweep, BandRow, SweepPoint, SweepRow};
 use railnoise_plot::sweep_plot;
 
 use crate::grid::parse_grid;
-use crate::load::{load, located};
+use crate::load::{load, located, Loaded};
 use crate::output::Outputs;
 use crate::say;
 
@@ -16,25 +16,11 @@ use crate::say;
 pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Path) -> Result<()> {
     let loaded = load(Some(scenario))?;
     let speeds = parse_grid(speeds_kmh, "--speeds-kmh")?;
-    let loads = match loads_kn {
-        Some(text) => parse_grid(text, "--loads-kn")?,
-        None => vec![loaded.scenario.vehicle()?.static_load_kn],
-    };
-    let total = loaded.cases.len() * loads.len() * speeds.len();
-    let progress = ProgressBar::new(total as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, {eta} to go")
-            .expect("the progress template is valid"),
-    );
-    let bands = located(&loaded.source, loaded.scenario.spectra.bands())?;
-    let points = located(
-        &loaded.source,
-        run_sweep(&loaded.cases, &speeds, &loads, &bands, &|| progress.inc(1)),
-    )?;
-    progress.finish_and_clear();
-    let mut outputs = Outputs::default();
-    outputs.add("sweep.csv", sweep_csv(&points)?);
-    outputs.add("sweep_bands.csv", sweep_bands_csv(&points)?);
-    outputs.add_figure("sweep", sweep_plot(&points)?);
+    let loads = loads_kn
+        .map(|text| parse_grid(text, "--loads-kn"))
+        .transpose()?;
+    let points = sweep_with_progress(&loaded, &speeds, loads.as_deref(), true)?;
+    let outputs = sweep_outputs(&points, true)?;
     let written = outputs.write(out)?;
     say(format!("{} cases from {}", points.len(), loaded.source));
     let largest =
@@ -63,6 +49,65 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
         say(format!("wrote {}", path.display()));
     }
     Ok(())
+}
+
+/// [`sweep_points`] with a progress bar on standard error if `show`.
+///
+/// # Errors
+/// As [`sweep_points`].
+pub fn sweep_with_progress(
+    loaded: &Loaded,
+    speeds_kmh: &[f64],
+    loads_kn: Option<&[f64]>,
+    show: bool,
+) -> Result<Vec<SweepPoint>> {
+    let total = loaded.cases.len() * loads_kn.map_or(1, <[f64]>::len) * speeds_kmh.len();
+    let bar = if show {
+        ProgressBar::new(total as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    let bar = bar.with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, {eta} to go")
+            .expect("the progress template is valid"),
+    );
+    let points = sweep_points(loaded, speeds_kmh, loads_kn, &|| bar.inc(1));
+    bar.finish_and_clear();
+    points
+}
+
+/// Every case of a loaded scenario at every speed [km/h] and load [kN] (the scenario's load
+/// for `None`), calling `progress` once per point done.
+///
+/// # Errors
+/// A scenario without a `[vehicle]` load when none is given; the first failing point.
+pub fn sweep_points(
+    loaded: &Loaded,
+    speeds_kmh: &[f64],
+    loads_kn: Option<&[f64]>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>> {
+    let loads = match loads_kn {
+        Some(loads) => loads.to_vec(),
+        None => vec![loaded.scenario.vehicle()?.static_load_kn],
+    };
+    let bands = located(&loaded.source, loaded.scenario.spectra.bands())?;
+    located(
+        &loaded.source,
+        run_sweep(&loaded.cases, speeds_kmh, &loads, &bands, progress),
+    )
+}
+
+/// The files of `railnoise sweep`: `sweep.csv`, `sweep_bands.csv`, and with `figures` the plot.
+///
+/// # Errors
+/// A table or plot that cannot be built.
+pub fn sweep_outputs(points: &[SweepPoint], figures: bool) -> Result<Outputs> {
+    let mut outputs = Outputs::new(figures);
+    outputs.add("sweep.csv", sweep_csv(points)?);
+    outputs.add("sweep_bands.csv", sweep_bands_csv(points)?);
+    outputs.add_figure_with("sweep", || sweep_plot(points))?;
+    Ok(outputs)
 }
 
 fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {

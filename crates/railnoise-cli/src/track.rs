@@ -9,7 +9,7 @@ use railnoise::track::{mismatch, FitBand, RationalReceptance, TrackParameters};
 use railnoise::track::{track_decay_rate, wave_decay_rate};
 use serde_json::{json, Value};
 
-use crate::load::{load_scenario, located};
+use crate::load::{located, parse_scenario, ScenarioText};
 use crate::output::Outputs;
 use crate::say;
 use railnoise_plot::chart::{receptance_figure, Figure, ReceptanceCurve, Stroke};
@@ -31,10 +31,10 @@ struct TrackCase {
     criterion: Value,
 }
 
-fn track_case(scenario: Option<&Path>) -> Result<TrackCase> {
+fn track_case(scenario: Option<&ScenarioText>) -> Result<TrackCase> {
     let (source, spec) = match scenario {
-        Some(path) => {
-            let (source, scenario) = load_scenario(path)?;
+        Some(input) => {
+            let (source, scenario) = parse_scenario(input)?;
             let track = located(&source, scenario.track())?.clone();
             (source, track)
         }
@@ -63,20 +63,34 @@ fn track_case(scenario: Option<&Path>) -> Result<TrackCase> {
 
 /// Runs the command and writes its outputs to `out`.
 pub fn track(scenario: Option<&Path>, out: &Path) -> Result<()> {
-    let case = track_case(scenario)?;
-    let mut outputs = Outputs::default();
-    outputs.add("track_receptance.csv", receptance_csv(&case)?);
-    outputs.add(
-        "track_fit.json",
-        serde_json::to_string_pretty(&fit_json(&case))? + "\n",
-    );
-    outputs.add_figure("track_receptance", receptance_plot(&case)?);
-    let written = outputs.write(out)?;
+    let input = ScenarioText::read_optional(scenario)?;
+    let case = track_case(input.as_ref())?;
+    let written = outputs(&case, true)?.write(out)?;
     say(report(&case));
     for path in written {
         say(format!("wrote {}", path.display()));
     }
     Ok(())
+}
+
+/// The files of `railnoise track` for a scenario (the Table 1 track for `None`):
+/// `track_receptance.csv`, `track_fit.json`, and with `figures` the plot.
+///
+/// # Errors
+/// A scenario without a usable `[track]`.
+pub fn track_outputs(scenario: Option<&ScenarioText>, figures: bool) -> Result<Outputs> {
+    outputs(&track_case(scenario)?, figures)
+}
+
+fn outputs(case: &TrackCase, figures: bool) -> Result<Outputs> {
+    let mut outputs = Outputs::new(figures);
+    outputs.add("track_receptance.csv", receptance_csv(case)?);
+    outputs.add(
+        "track_fit.json",
+        serde_json::to_string_pretty(&fit_json(case))? + "\n",
+    );
+    outputs.add_figure_with("track_receptance", || receptance_plot(case))?;
+    Ok(outputs)
 }
 
 fn receptance_csv(case: &TrackCase) -> Result<Vec<u8>> {

@@ -7,7 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
 use railnoise::wheel::{ModalWheel, ModeFamily};
 
-use crate::load::{load_scenario, located, read_named};
+use crate::load::{located, parse_scenario, read_named, ScenarioText};
 use crate::output::Outputs;
 use crate::say;
 use crate::wheel_receptance::{modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot};
@@ -19,12 +19,43 @@ pub(crate) const DEFAULT_RADIUS: f64 = 0.46;
 
 /// Runs the command and writes its outputs to `out`.
 pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
+    let input = ScenarioText::read_optional(scenario)?;
+    let (source, wheel, outputs) = solved(input.as_ref(), true)?;
+    let written = outputs.write(out)?;
+    say(format!(
+        "{source}: {} modes below {} Hz (each n ≥ 1 mode is a pair), wheel mass {:.1} kg",
+        wheel.modes.len(),
+        wheel.frequency_limit,
+        wheel.wheel_mass
+    ));
+    say(mode_table(&wheel));
+    for path in written {
+        say(format!("wrote {}", path.display()));
+    }
+    Ok(())
+}
+
+/// The files of `railnoise wheel-modes` for a scenario (the UIC 920 mm preset for `None`):
+/// `modes.csv`, `modes.json`, `modal_wheel_receptance.csv`, and with `figures` the plots.
+///
+/// # Errors
+/// A wheel that cannot be meshed or solved, or modal data that cannot be read.
+pub fn wheel_modes_outputs(scenario: Option<&ScenarioText>, figures: bool) -> Result<Outputs> {
+    Ok(solved(scenario, figures)?.2)
+}
+
+/// The scenario's modal wheel solved (or read), its name and its files.
+fn solved(scenario: Option<&ScenarioText>, figures: bool) -> Result<(String, ModalWheel, Outputs)> {
     let (source, spec, radius, directory) = match scenario {
-        Some(path) => {
-            let (source, scenario) = load_scenario(path)?;
-            let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Some(input) => {
+            let (source, scenario) = parse_scenario(input)?;
             let radius = scenario.wheel_radius_or_default();
-            (source, scenario.modal_wheel, radius, directory)
+            (
+                source,
+                scenario.modal_wheel,
+                radius,
+                input.directory.clone(),
+            )
         }
         None => (
             "UIC 920 mm freight wheel preset".to_string(),
@@ -40,33 +71,22 @@ pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
         Some(located(&source, spec.model(radius))?.mesh)
     };
     let wheel = solve(&spec, radius, &read_file).with_context(|| format!("in {source}"))?;
-    let mut outputs = Outputs::default();
+    let mut outputs = Outputs::new(figures);
     outputs.add("modes.csv", modes_csv(&wheel)?);
     outputs.add("modes.json", wheel.to_json()? + "\n");
-    outputs.add_figure("wheel_mode_frequencies", frequencies_plot(&wheel)?);
+    outputs.add_figure_with("wheel_mode_frequencies", || frequencies_plot(&wheel))?;
     let mut curves = modal_wheel_curves(&wheel);
     curves.extend(paper_wheels());
     // Not `wheel_receptance`: `railnoise wheel` writes that name with other columns.
     outputs.add("modal_wheel_receptance.csv", receptance_csv(&curves)?);
-    outputs.add_figure("modal_wheel_receptance", receptance_plot(&curves)?);
+    outputs.add_figure_with("modal_wheel_receptance", || receptance_plot(&curves))?;
     if let Some(mesh) = &mesh {
-        outputs.add_figure(
-            "wheel_mesh",
-            mesh_figure(mesh, &format!("{source}: {} elements", mesh.elements.len()))?,
-        );
+        let title = format!("{source}: {} elements", mesh.elements.len());
+        outputs.add_figure_with("wheel_mesh", || mesh_figure(mesh, &title))?;
     }
-    let written = outputs.write(out)?;
-    say(format!(
-        "{source}: {} modes below {} Hz (each n ≥ 1 mode is a pair), wheel mass {:.1} kg",
-        wheel.modes.len(),
-        wheel.frequency_limit,
-        wheel.wheel_mass
-    ));
-    say(mode_table(&wheel));
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    // The curves borrow the wheel.
+    drop(curves);
+    Ok((source, wheel, outputs))
 }
 
 /// Solves the model with a progress bar over the circumferential orders.

@@ -1,0 +1,75 @@
+//! Every command's tables in memory, for other front ends (the Python package): the files the
+//! command writes, byte for byte, without its plots.
+
+use anyhow::Result;
+use railnoise::study::HistoryRows;
+
+pub use crate::load::ScenarioText;
+use crate::load::{load_from, located};
+use railnoise::scenario::Scenario;
+
+/// Files by name, in the order the command writes them.
+pub type Files = Vec<(String, Vec<u8>)>;
+
+/// `railnoise run`: `summary.json`, `time_history.csv` (unless `history` is none),
+/// `force_spectrum.csv`, `equivalent_roughness.csv`; the reference case for `None`.
+///
+/// # Errors
+/// As the command's.
+pub fn run(scenario: Option<&ScenarioText>, history: HistoryRows) -> Result<Files> {
+    let loaded = load_from(scenario)?;
+    let outcomes = crate::run::run_outcomes(&loaded)?;
+    Ok(crate::run::run_outputs(&loaded, &outcomes, history, false)?.into_files())
+}
+
+/// `railnoise sweep`: `sweep.csv` and `sweep_bands.csv`, over speeds [km/h] and loads [kN]
+/// (the scenario's load for `None`), with a progress bar on standard error if `progress`.
+///
+/// # Errors
+/// As the command's.
+pub fn sweep(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: &[f64],
+    loads_kn: Option<&[f64]>,
+    progress: bool,
+) -> Result<Files> {
+    let loaded = load_from(scenario)?;
+    let points = crate::sweep::sweep_with_progress(&loaded, speeds_kmh, loads_kn, progress)?;
+    Ok(crate::sweep::sweep_outputs(&points, false)?.into_files())
+}
+
+/// A scenario parsed and checked against the ranges of its values, as every command does
+/// first; returns the notes of implausible values let through by `allow_out_of_range`.
+///
+/// # Errors
+/// A scenario that does not parse, or a value out of its range.
+pub fn check(scenario: &ScenarioText) -> Result<Vec<String>> {
+    let parsed = located(&scenario.source, Scenario::from_toml(&scenario.text))?;
+    located(&scenario.source, parsed.check())
+}
+
+/// `railnoise track`: `track_receptance.csv` and `track_fit.json`.
+///
+/// # Errors
+/// As the command's.
+pub fn track(scenario: Option<&ScenarioText>) -> Result<Files> {
+    Ok(crate::track::track_outputs(scenario, false)?.into_files())
+}
+
+/// `railnoise wheel-modes`: `modes.csv`, `modes.json` and `modal_wheel_receptance.csv`.
+///
+/// # Errors
+/// As the command's.
+pub fn wheel_modes(scenario: Option<&ScenarioText>) -> Result<Files> {
+    Ok(crate::wheel_modes::wheel_modes_outputs(scenario, false)?.into_files())
+}
+
+/// `railnoise hybrid-check`: `hybrid.csv`, or `hybrid_grid.csv` with `grid`; `progress` shows a
+/// bar on standard error.
+///
+/// # Errors
+/// As the command's.
+pub fn hybrid_check(scenario: Option<&ScenarioText>, grid: bool, progress: bool) -> Result<Files> {
+    let (_, outputs) = crate::hybrid_check::hybrid_outputs(scenario, grid, false, progress)?;
+    Ok(outputs.into_files())
+}
