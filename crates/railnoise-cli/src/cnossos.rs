@@ -20,13 +20,8 @@ pub const MAX_CASES_BYTES: u64 = 50 * 1024 * 1024;
 /// (nothing when a row is bad).
 pub fn cnossos(cases: &Path, out: &Path) -> Result<()> {
     let text = read_cases(cases)?;
-    let name = cases.file_name().map_or_else(
-        || cases.display().to_string(),
-        |n| n.to_string_lossy().into_owned(),
-    );
-    let results = run_cases(&text, &name)?;
-    let mut outputs = Outputs::default();
-    outputs.add("cnossos_cases.csv", cases_csv(&results)?);
+    let name = cases_name(cases);
+    let (outputs, results) = cnossos_outputs(&text, &name)?;
     let written = outputs.write(out)?;
     say(format!(
         "CNOSSOS-EU railway emission (2015 coefficients) of {} cases from {}",
@@ -37,6 +32,18 @@ pub fn cnossos(cases: &Path, out: &Path) -> Result<()> {
         say(format!("wrote {}", path.display()));
     }
     Ok(())
+}
+
+/// The file of `railnoise cnossos` for a case table's text (named `name` in messages):
+/// `cnossos_cases.csv`, and the number of cases.
+///
+/// # Errors
+/// A bad row, naming it.
+pub fn cnossos_outputs(text: &str, name: &str) -> Result<(Outputs, Vec<CaseOutcome>)> {
+    let results = run_cases(text, name)?;
+    let mut outputs = Outputs::default();
+    outputs.add("cnossos_cases.csv", cases_csv(&results)?);
+    Ok((outputs, results))
 }
 
 /// The output table: each case's input fields as read, then its octave levels and total
@@ -56,8 +63,16 @@ pub fn cases_csv(results: &[CaseOutcome]) -> Result<Vec<u8>> {
     Ok(writer.into_inner()?)
 }
 
+/// The name of a case table in messages: its file name.
+pub(crate) fn cases_name(path: &Path) -> String {
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
 /// Reads the case table: a regular file or a pipe, at most [`MAX_CASES_BYTES`], UTF-8.
-fn read_cases(path: &Path) -> Result<String> {
+pub(crate) fn read_cases(path: &Path) -> Result<String> {
     let fail = |reason: String| {
         InputError(format!(
             "cannot read the cases {}: {reason}",

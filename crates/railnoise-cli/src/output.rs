@@ -100,6 +100,24 @@ impl Outputs {
         Ok(())
     }
 
+    /// Writes the files into `directory` ([`Outputs::write`]), then prints `report` and a
+    /// `wrote …` line for each file.
+    ///
+    /// # Errors
+    /// As [`Outputs::write`]; nothing is printed then.
+    pub fn write_and_report(
+        self,
+        directory: &Path,
+        report: impl IntoIterator<Item = String>,
+    ) -> Result<()> {
+        let written = self.write(directory)?;
+        report.into_iter().for_each(crate::say);
+        for path in written {
+            crate::say(format!("wrote {}", path.display()));
+        }
+        Ok(())
+    }
+
     /// Adds a file; `name` is a plain file name, without a directory.
     pub fn add(&mut self, name: &str, contents: impl Into<Vec<u8>>) {
         debug_assert!(!name.contains(std::path::is_separator) && !name.starts_with('.'));

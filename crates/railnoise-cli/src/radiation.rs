@@ -12,19 +12,32 @@ use railnoise::study::{
 };
 use railnoise_plot::chart::{render, Figure, Panel, Series};
 
-use crate::load::{load_scenario, located, read_named};
+use crate::load::{located, parse_scenario, read_named, ScenarioText};
 use crate::output::Outputs;
-use crate::say;
 use crate::wheel_modes::DEFAULT_RADIUS;
 use crate::wheel_radiation::{add_outputs, table, wheel_of};
 
 /// Runs the command and writes its outputs to `out`; `skip_wheel` leaves the wheel out.
 pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Result<()> {
+    let scenario = ScenarioText::read_optional(scenario)?;
+    let (outputs, report) = radiation_outputs(scenario.as_ref(), skip_wheel, true)?;
+    outputs.write_and_report(out, [report])
+}
+
+/// The files of `railnoise radiation` (with `figures`, its plots) and the line it prints.
+///
+/// # Errors
+/// As the command's.
+pub fn radiation_outputs(
+    scenario: Option<&ScenarioText>,
+    skip_wheel: bool,
+    figures: bool,
+) -> Result<(Outputs, String)> {
     let (source, spec, directory, wheel_spec, radius) = match scenario {
-        Some(path) => {
-            let (source, scenario) = load_scenario(path)?;
-            let directory = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Some(input) => {
+            let (source, scenario) = parse_scenario(input)?;
             let radius = scenario.wheel_radius_or_default();
+            let directory = input.directory.clone();
             (source, scenario.radiation, directory, scenario.modal_wheel, radius)
         }
         None => (
@@ -41,11 +54,11 @@ pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Resul
     let bands = radiation_bands();
     let rail = located(&source, rail_radiation(&outline, &settings, &bands))?;
     let sleeper = sleeper_radiation(&settings, &bands);
-    let mut outputs = Outputs::default();
+    let mut outputs = Outputs::new(figures);
     outputs.add("rail_radiation.csv", rail_csv(&rail)?);
     outputs.add("sleeper_radiation.csv", sleeper_csv(&sleeper)?);
-    outputs.add_figure("rail_radiation", rail_plot(&rail, &rail_name, &settings)?);
-    outputs.add_figure("sleeper_radiation", sleeper_plot(&sleeper, &settings)?);
+    outputs.add_figure_with("rail_radiation", || rail_plot(&rail, &rail_name, &settings))?;
+    outputs.add_figure_with("sleeper_radiation", || sleeper_plot(&sleeper, &settings))?;
     let mut wheel_line = String::new();
     if !skip_wheel {
         let wheel = wheel_of(&wheel_spec, radius, &directory, &source)?;
@@ -66,17 +79,13 @@ pub fn radiation(scenario: Option<&Path>, out: &Path, skip_wheel: bool) -> Resul
         add_outputs(&mut outputs, &table, &title)?;
         wheel_line = format!(", and {} wheel modes", wheel.modes.len());
     }
-    let written = outputs.write(out)?;
-    say(format!(
+    let report = format!(
         "{source}: {rail_name} rail and a {} m × {} m sleeper{wheel_line}, {} bands 50 Hz–10 kHz",
         settings.sleeper[0],
         settings.sleeper[1],
         bands.len()
-    ));
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    );
+    Ok((outputs, report))
 }
 
 /// The rail outline the scenario names, or the UIC 60's, with its name.

@@ -2,6 +2,7 @@
 //! command writes, byte for byte, without its plots.
 
 use anyhow::Result;
+use railnoise::scenario::DefectInput;
 use railnoise::study::HistoryRows;
 
 pub use crate::load::ScenarioText;
@@ -72,4 +73,69 @@ pub fn wheel_modes(scenario: Option<&ScenarioText>) -> Result<Files> {
 pub fn hybrid_check(scenario: Option<&ScenarioText>, grid: bool, progress: bool) -> Result<Files> {
     let (_, outputs) = crate::hybrid_check::hybrid_outputs(scenario, grid, false, progress)?;
     Ok(outputs.into_files())
+}
+
+/// `railnoise noise`: `noise.csv`, `noise_components.csv`, `noise_sensitivity.csv`,
+/// `noise_summary.json` (and `cnossos.csv` with a `[cnossos]` table), at `speeds_kmh` (a grid
+/// as `--speeds-kmh` reads it; the scenario's speed for `None`); the Fig. 20 case for no
+/// scenario.
+///
+/// # Errors
+/// As the command's.
+pub fn noise(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: Option<&str>,
+    input: Option<DefectInput>,
+    progress: bool,
+) -> Result<Files> {
+    let (outputs, _) = crate::noise::noise_outputs(scenario, speeds_kmh, input, false, progress)?;
+    Ok(outputs.into_files())
+}
+
+/// `railnoise noise-sweep`: `noise_sweep.csv` and `noise_slopes.csv` over the grids (as
+/// `--speeds-kmh` and `--loads-kn` read them; the scenario's or Fig. 21's for `None`).
+///
+/// # Errors
+/// As the command's.
+pub fn noise_sweep(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: Option<&str>,
+    loads_kn: Option<&str>,
+    input: Option<DefectInput>,
+    progress: bool,
+) -> Result<Files> {
+    let grid = (speeds_kmh, loads_kn);
+    let outputs = crate::noise::noise_sweep_outputs(scenario, grid, input, false, progress)?.0;
+    Ok(outputs.into_files())
+}
+
+/// `railnoise radiation`: `rail_radiation.csv`, `sleeper_radiation.csv` and, unless
+/// `skip_wheel`, `wheel_radiation.csv` and `radiation.json`.
+///
+/// # Errors
+/// As the command's.
+pub fn radiation(scenario: Option<&ScenarioText>, skip_wheel: bool) -> Result<Files> {
+    let (outputs, _) = crate::radiation::radiation_outputs(scenario, skip_wheel, false)?;
+    Ok(outputs.into_files())
+}
+
+/// `railnoise cnossos`: `cnossos_cases.csv` for the text of a case table (named `name` in
+/// messages).
+///
+/// # Errors
+/// As the command's.
+pub fn cnossos_cases(text: &str, name: &str) -> Result<Files> {
+    Ok(crate::cnossos::cnossos_outputs(text, name)?.0.into_files())
+}
+
+/// Reads a case table as `railnoise cnossos --cases` does: its text and the name its messages
+/// use.
+///
+/// # Errors
+/// An [`InputError`](crate::InputError) if it cannot be read.
+pub fn read_cases(path: &std::path::Path) -> Result<(String, String)> {
+    Ok((
+        crate::cnossos::read_cases(path)?,
+        crate::cnossos::cases_name(path),
+    ))
 }

@@ -111,7 +111,7 @@ pub fn add_outputs(outputs: &mut Outputs, table: &WheelRadiationTable, title: &s
         "radiation.json",
         located("radiation.json", table.to_json())? + "\n",
     );
-    outputs.add_figure("wheel_radiation", plot(&table.rows, title)?);
+    outputs.add_figure_with("wheel_radiation", || plot(&table.rows, title))?;
     Ok(())
 }
 

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use pyo3::import_exception;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
-use railnoise::scenario::{Scenario, REFERENCE_SCENARIO};
+use railnoise::scenario::{DefectInput, Scenario, REFERENCE_SCENARIO};
 use railnoise::study::{HistoryRows, DEFAULT_HISTORY_ROWS};
 use railnoise_cli::tables::{self, Files, ScenarioText};
 
@@ -158,6 +158,18 @@ fn parse_error_key(message: &str) -> Option<String> {
     })
 }
 
+/// Runs a command on a scenario without the interpreter lock ([`compute`]): its files.
+fn command(
+    py: Python<'_>,
+    scenario: ScenarioArg,
+    work: impl FnOnce(Option<&ScenarioText>) -> anyhow::Result<Files> + Send,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    let file = file_of(&scenario);
+    let input = scenario_text(scenario);
+    let out = compute(py, file.as_deref(), || work(input.as_ref()))?;
+    Ok(files(py, out))
+}
+
 /// The files as (name, bytes) pairs.
 fn files(py: Python<'_>, files: Files) -> Vec<(String, Py<PyBytes>)> {
     files
@@ -260,10 +272,7 @@ fn run(
             )))
         }
     };
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
-    let out = compute(py, file.as_deref(), || tables::run(input.as_ref(), rows))?;
-    Ok(files(py, out))
+    command(py, scenario, |scenario| tables::run(scenario, rows))
 }
 
 /// `railnoise sweep` over speeds [km/h] and loads [kN] (the scenario's for None).
@@ -276,30 +285,21 @@ fn sweep(
     loads_kn: Option<Vec<f64>>,
     progress: bool,
 ) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
-    let out = compute(py, file.as_deref(), || {
-        tables::sweep(input.as_ref(), &speeds_kmh, loads_kn.as_deref(), progress)
-    })?;
-    Ok(files(py, out))
+    command(py, scenario, |scenario| {
+        tables::sweep(scenario, &speeds_kmh, loads_kn.as_deref(), progress)
+    })
 }
 
 /// `railnoise track`.
 #[pyfunction]
 fn track(py: Python<'_>, scenario: ScenarioArg) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
-    let out = compute(py, file.as_deref(), || tables::track(input.as_ref()))?;
-    Ok(files(py, out))
+    command(py, scenario, tables::track)
 }
 
 /// `railnoise wheel-modes`.
 #[pyfunction]
 fn wheel_modes(py: Python<'_>, scenario: ScenarioArg) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
-    let out = compute(py, file.as_deref(), || tables::wheel_modes(input.as_ref()))?;
-    Ok(files(py, out))
+    command(py, scenario, tables::wheel_modes)
 }
 
 /// `railnoise hybrid-check`, with `grid` the Fig. 17 grid.
@@ -311,12 +311,88 @@ fn hybrid_check(
     grid: bool,
     progress: bool,
 ) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
-    let out = compute(py, file.as_deref(), || {
-        tables::hybrid_check(input.as_ref(), grid, progress)
-    })?;
+    command(py, scenario, |scenario| {
+        tables::hybrid_check(scenario, grid, progress)
+    })
+}
+
+/// The defect input of the noise stage, as `--input` reads it.
+fn defect_input(input: Option<&str>) -> PyResult<Option<DefectInput>> {
+    match input {
+        None => Ok(None),
+        Some("equivalent-roughness") => Ok(Some(DefectInput::EquivalentRoughness)),
+        Some("x0") => Ok(Some(DefectInput::X0)),
+        Some(other) => Err(ScenarioError::new_err((
+            format!("input = {other:?}: must be \"equivalent-roughness\" or \"x0\""),
+            "input",
+        ))),
+    }
+}
+
+/// `railnoise noise` at the speeds of a grid (`--speeds-kmh`'s text; the scenario's speed
+/// for None).
+#[pyfunction]
+#[pyo3(signature = (scenario, speeds_kmh = None, input = None, progress = true))]
+fn noise(
+    py: Python<'_>,
+    scenario: ScenarioArg,
+    speeds_kmh: Option<String>,
+    input: Option<&str>,
+    progress: bool,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    let input = defect_input(input)?;
+    command(py, scenario, |scenario| {
+        tables::noise(scenario, speeds_kmh.as_deref(), input, progress)
+    })
+}
+
+/// `railnoise noise-sweep` over grids (`--speeds-kmh` and `--loads-kn`'s text).
+#[pyfunction]
+#[pyo3(signature = (scenario, speeds_kmh = None, loads_kn = None, input = None, progress = true))]
+fn noise_sweep(
+    py: Python<'_>,
+    scenario: ScenarioArg,
+    speeds_kmh: Option<String>,
+    loads_kn: Option<String>,
+    input: Option<&str>,
+    progress: bool,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    let input = defect_input(input)?;
+    command(py, scenario, |scenario| {
+        let (speeds, loads) = (speeds_kmh.as_deref(), loads_kn.as_deref());
+        tables::noise_sweep(scenario, speeds, loads, input, progress)
+    })
+}
+
+/// `railnoise radiation [--skip-wheel]`.
+#[pyfunction]
+#[pyo3(signature = (scenario, skip_wheel = false))]
+fn radiation(
+    py: Python<'_>,
+    scenario: ScenarioArg,
+    skip_wheel: bool,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    command(py, scenario, |scenario| {
+        tables::radiation(scenario, skip_wheel)
+    })
+}
+
+/// `railnoise cnossos` for a case table's text, named `name` in messages.
+#[pyfunction]
+fn cnossos_cases(
+    py: Python<'_>,
+    text: String,
+    name: String,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    let out = compute(py, None, || tables::cnossos_cases(&text, &name))?;
     Ok(files(py, out))
+}
+
+/// Reads a CNOSSOS-EU case table as `railnoise cnossos --cases` does: its text and name.
+#[pyfunction]
+fn read_cases(py: Python<'_>, path: PathBuf) -> PyResult<(String, String)> {
+    let file = path.display().to_string();
+    compute(py, Some(&file), || tables::read_cases(&path))
 }
 
 /// The module.
@@ -333,5 +409,10 @@ fn _railnoise(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(track, module)?)?;
     module.add_function(wrap_pyfunction!(wheel_modes, module)?)?;
     module.add_function(wrap_pyfunction!(hybrid_check, module)?)?;
+    module.add_function(wrap_pyfunction!(noise, module)?)?;
+    module.add_function(wrap_pyfunction!(noise_sweep, module)?)?;
+    module.add_function(wrap_pyfunction!(radiation, module)?)?;
+    module.add_function(wrap_pyfunction!(cnossos_cases, module)?)?;
+    module.add_function(wrap_pyfunction!(read_cases, module)?)?;
     Ok(())
 }

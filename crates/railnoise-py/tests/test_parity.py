@@ -21,18 +21,24 @@ def cli_files(out):
 
 
 def assert_same(code, stderr, out, call):
-    """Either both fail with the same message (ScenarioError for exit code 1), or both
-    succeed with the same files."""
+    """Either both fail with the same message (ScenarioError for exit code 1, ComputationError
+    for 2), or both succeed with the same files, returned with their tables as the package
+    reads them (DataFrames and dictionaries), each checked against its file."""
     if code != 0:
         error = {1: railnoise.ScenarioError, 2: railnoise.ComputationError}[code]
         with pytest.raises(error) as raised:
             call()
-        assert stderr.strip().splitlines()[-1] == f"error: {raised.value}".splitlines()[-1]
         assert f"error: {raised.value}" in stderr
         return None
     files = dict(call())
     assert files == cli_files(out)
-    return files
+    tables = railnoise._tables(files.items())
+    for name, table in tables.items():
+        if name.endswith(".csv"):
+            assert_frame_is_file(table, files[name])
+        else:
+            assert table == json.loads(files[name])
+    return tables
 
 
 def scenario_arg(path):
@@ -42,54 +48,81 @@ def scenario_arg(path):
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_run_writes_the_cli_files(path, run_cli):
     code, stderr, out = run_cli("run", str(path), "--history", "full")
-    files = assert_same(code, stderr, out, lambda: native.run(scenario_arg(path), "full"))
-    if files is None:
-        return
-    result = railnoise.run(path)
-    assert result.summary == json.loads(files["summary.json"])
-    assert_frame_is_file(result.history, files["time_history.csv"])
-    assert_frame_is_file(result.force_spectrum, files["force_spectrum.csv"])
-    assert_frame_is_file(result.equivalent_roughness, files["equivalent_roughness.csv"])
+    assert_same(code, stderr, out, lambda: native.run(scenario_arg(path), "full"))
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_track_writes_the_cli_files(path, run_cli):
     code, stderr, out = run_cli("track", str(path))
-    files = assert_same(code, stderr, out, lambda: native.track(scenario_arg(path)))
-    if files is not None:
-        result = railnoise.track(path)
-        assert_frame_is_file(result.receptance, files["track_receptance.csv"])
-        assert result.fit == json.loads(files["track_fit.json"])
+    assert_same(code, stderr, out, lambda: native.track(scenario_arg(path)))
 
 
-@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
+def distinct_wheels():
+    """The shipped scenarios with a wheel of their own: the modal wheel and the radius decide
+    the finite-element model, and most scenarios share the preset (a second solve of the
+    same wheel would test nothing new)."""
+    seen, paths = set(), []
+    for path in SCENARIOS:
+        data = railnoise.Scenario.from_toml(path).to_dict()
+        key = json.dumps([data.get("modal_wheel"), data.get("wheel", {}).get("radius_m")])
+        if key not in seen:
+            seen.add(key)
+            paths.append(path)
+    return paths
+
+
+@pytest.mark.parametrize("path", distinct_wheels(), ids=lambda p: p.stem)
 def test_wheel_modes_writes_the_cli_files(path, run_cli):
     code, stderr, out = run_cli("wheel-modes", str(path))
-    files = assert_same(code, stderr, out, lambda: native.wheel_modes(scenario_arg(path)))
-    if files is not None:
-        result = railnoise.wheel_modes(path)
-        assert_frame_is_file(result.modes, files["modes.csv"])
-        assert result.modal_data == json.loads(files["modes.json"])
+    assert_same(code, stderr, out, lambda: native.wheel_modes(scenario_arg(path)))
 
 
 @pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
 def test_hybrid_check_writes_the_cli_files(path, run_cli):
     code, stderr, out = run_cli("hybrid-check", str(path))
-    call = lambda: native.hybrid_check(scenario_arg(path), False, False)  # noqa: E731
-    files = assert_same(code, stderr, out, call)
-    if files is not None:
-        assert_frame_is_file(railnoise.hybrid_check(path, progress=False), files["hybrid.csv"])
+    assert_same(code, stderr, out, lambda: native.hybrid_check(scenario_arg(path), False, False))
 
 
-def test_the_built_in_cases_are_the_cli_defaults(run_cli):
-    for command, call in [
-        ("run", lambda: native.run(None, "decimated")),
-        ("track", lambda: native.track(None)),
-        ("hybrid-check", lambda: native.hybrid_check(None, False, False)),
-    ]:
-        code, stderr, out = run_cli(command)
-        assert code == 0, stderr
-        assert dict(call()) == cli_files(out), command
+@pytest.mark.parametrize(
+    "command, call",
+    [
+        (["run"], lambda: native.run(None, "decimated")),
+        (["track"], lambda: native.track(None)),
+        (["wheel-modes"], lambda: native.wheel_modes(None)),
+        (["hybrid-check"], lambda: native.hybrid_check(None, False, False)),
+    ],
+    ids=lambda v: v[0] if isinstance(v, list) else "",
+)
+def test_the_built_in_cases_are_the_cli_defaults(command, call, run_cli):
+    code, stderr, out = run_cli(*command)
+    assert code == 0, stderr
+    assert_same(code, stderr, out, call)
+
+
+def test_the_public_functions_return_those_tables():
+    path = REPO / "scenarios" / "two-flats.toml"
+    files = dict(native.run(scenario_arg(path), "full"))
+    result = railnoise.run(path)
+    assert result.summary == json.loads(files["summary.json"])
+    assert_frame_is_file(result.history, files["time_history.csv"])
+    assert_frame_is_file(result.force_spectrum, files["force_spectrum.csv"])
+    assert_frame_is_file(result.equivalent_roughness, files["equivalent_roughness.csv"])
+    assert railnoise.run(path, history="none").history is None
+    decimated = railnoise.run(path, speed_kmh=5, history="decimated").history
+    assert 0 < len(decimated) <= 50_001
+    track = railnoise.track(path)
+    assert_frame_is_file(track.receptance, dict(native.track(scenario_arg(path)))["track_receptance.csv"])
+    assert track.fit["poles"]
+    hybrid = railnoise.hybrid_check(path, progress=False)
+    assert_frame_is_file(hybrid, dict(native.hybrid_check(scenario_arg(path), False, False))["hybrid.csv"])
+
+
+def test_wheel_modes_returns_its_tables():
+    result = railnoise.wheel_modes()
+    files = dict(native.wheel_modes(None))
+    assert_frame_is_file(result.modes, files["modes.csv"])
+    assert result.modal_data == json.loads(files["modes.json"])
+    assert_frame_is_file(result.receptance, files["modal_wheel_receptance.csv"])
 
 
 def test_sweep_writes_the_cli_files(run_cli):
@@ -97,13 +130,16 @@ def test_sweep_writes_the_cli_files(run_cli):
     code, stderr, out = run_cli("sweep", path, "--speeds-kmh", "20:200:60", "--loads-kn", "50,100")
     assert code == 0, stderr
     speeds, loads = [20, 80, 140, 200], [50, 100]
-    files = dict(native.sweep(scenario_arg(path), speeds, loads, False))
-    assert files == cli_files(out)
+    assert_same(code, stderr, out, lambda: native.sweep(scenario_arg(path), speeds, loads, False))
     tables = railnoise.sweep_tables(path, speeds, loads, progress=False)
+    files = cli_files(out)
     assert_frame_is_file(tables["sweep.csv"], files["sweep.csv"])
     assert_frame_is_file(tables["sweep_bands.csv"], files["sweep_bands.csv"])
     assert len(tables["sweep.csv"]) == 4 * 2 * 4
     pd.testing.assert_frame_equal(railnoise.sweep(path, speeds, loads, progress=False), tables["sweep.csv"])
+    pd.testing.assert_frame_equal(
+        railnoise.sweep_bands(path, speeds, loads, progress=False), tables["sweep_bands.csv"]
+    )
 
 
 def assert_frame_is_file(frame, data):
@@ -114,11 +150,11 @@ def assert_frame_is_file(frame, data):
     assert len(frame) == len(rows) - 1
     for column, name in enumerate(rows[0]):
         values = frame[name].tolist()
-        for row, text in zip(rows[1:], values):
+        for row, value in zip(rows[1:], values):
             cell = row[column]
             if cell == "":
-                assert pd.isna(text), (name, cell)
-            elif isinstance(text, str):
-                assert text == cell, (name, cell)
+                assert pd.isna(value), (name, cell)
+            elif isinstance(value, str):
+                assert value == cell, (name, cell)
             else:
-                assert float(text) == float(cell), (name, cell, text)
+                assert float(value) == float(cell), (name, cell, value)

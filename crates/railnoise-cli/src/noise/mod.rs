@@ -12,13 +12,12 @@ use railnoise::study::{
 };
 use serde_json::json;
 
-use crate::load::{located, read_named};
+use crate::load::{located, read_named, ScenarioText};
 use crate::output::Outputs;
-use crate::say;
 use crate::wheel_radiation::{table, wheel_of, TableSource};
 
 mod sweep;
-pub use sweep::noise_sweep_command;
+pub use sweep::{noise_sweep_command, noise_sweep_outputs};
 
 /// A scenario ready for the noise stage: its sources and the prepared model.
 struct Prepared {
@@ -33,12 +32,12 @@ struct Prepared {
 /// Reads the scenario (or `default`, named `default_name`), builds its sources and the noise
 /// model: the wheel's modes, its radiation (file, the shipped preset table, or computed), the
 /// rail and sleeper radiation.
-fn prepare(scenario: Option<&Path>, default: &str, default_name: &str) -> Result<Prepared> {
+fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -> Result<Prepared> {
     let (source, text, directory) = match scenario {
-        Some(path) => (
-            path.display().to_string(),
-            crate::load::read_scenario(path)?,
-            path.parent().map(Path::to_path_buf).unwrap_or_default(),
+        Some(input) => (
+            input.source.clone(),
+            input.text.clone(),
+            input.directory.clone(),
         ),
         None => (
             default_name.to_string(),
@@ -85,9 +84,14 @@ fn prepare(scenario: Option<&Path>, default: &str, default_name: &str) -> Result
     })
 }
 
-/// A progress bar over `total` steps named `what`.
-fn progress_bar(total: usize, what: &str) -> ProgressBar {
-    ProgressBar::new(total as u64).with_style(
+/// A progress bar over `total` steps named `what`, on standard error if `show`.
+fn progress_bar(total: usize, what: &str, show: bool) -> ProgressBar {
+    let bar = if show {
+        ProgressBar::new(total as u64)
+    } else {
+        ProgressBar::hidden()
+    };
+    bar.with_style(
         ProgressStyle::with_template(&format!(
             "{{bar:40}} {{pos}}/{{len}} {what}, {{elapsed}} elapsed, {{eta}} to go"
         ))
@@ -102,6 +106,23 @@ pub fn noise_command(
     input: Option<DefectInput>,
     out: &Path,
 ) -> Result<()> {
+    let scenario = ScenarioText::read_optional(scenario)?;
+    let (outputs, report) = noise_outputs(scenario.as_ref(), speeds_kmh, input, true, true)?;
+    outputs.write_and_report(out, report)
+}
+
+/// The files of `railnoise noise` (with `figures`, its plots) and the lines it prints; a
+/// progress bar on standard error if `progress`.
+///
+/// # Errors
+/// As the command's.
+pub fn noise_outputs(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: Option<&str>,
+    input: Option<DefectInput>,
+    figures: bool,
+    progress: bool,
+) -> Result<(Outputs, Vec<String>)> {
     let prepared = prepare(
         scenario,
         NOISE_FIG20_SCENARIO,
@@ -112,7 +133,7 @@ pub fn noise_command(
     let load = located(&prepared.source, prepared.scenario.vehicle())?.static_load_kn;
     let input = input.unwrap_or(prepared.scenario.noise.input.unwrap_or_default());
     let steps = noise_sweep_steps(&prepared.sources, speeds.len(), 1);
-    let progress = progress_bar(steps, "runs and spectra");
+    let progress = progress_bar(steps, "runs and spectra", progress);
     let outcomes = located(
         &prepared.source,
         noise_sweep(
@@ -134,7 +155,7 @@ pub fn noise_command(
             sensitivity(&prepared.setup, outcome),
         )?);
     }
-    let mut outputs = Outputs::default();
+    let mut outputs = Outputs::new(figures);
     outputs.add(
         "noise.csv",
         csv_table(&NoiseRow::COLUMNS, band_rows(&outcomes, NoiseRow::cells))?,
@@ -166,25 +187,22 @@ pub fn noise_command(
     if let Some(c) = &cnossos {
         outputs.add("cnossos.csv", csv_table(&CNOSSOS_COLUMNS, c.rows.clone())?);
     }
-    outputs.add_figure(
-        "noise_spectra",
-        railnoise_plot::noise_spectra_plot(&outcomes, &references)?,
-    );
-    outputs.add_figure(
-        "noise_components",
-        railnoise_plot::noise_components_plot(&firsts)?,
-    );
-    let written = outputs.write(out)?;
-    say(format!(
+    outputs.add_figure_with("noise_spectra", || {
+        railnoise_plot::noise_spectra_plot(&outcomes, &references)
+    })?;
+    outputs.add_figure_with("noise_components", || {
+        railnoise_plot::noise_components_plot(&firsts)
+    })?;
+    let mut report = vec![format!(
         "{}: {} sources at {} km/h, {} kN (wheel radiation {})",
         prepared.source,
         prepared.sources.len(),
         list(&speeds),
         load,
         prepared.table_source.describe()
-    ));
+    )];
     for o in &outcomes {
-        say(format!(
+        report.push(format!(
             "  {} at {} km/h: L_WA {:.1} dB(A) (wheel {:.1}, rail {:.1}, sleepers {:.1}); {}",
             o.source,
             o.speed_kmh,
@@ -195,10 +213,7 @@ pub fn noise_command(
             o.input
         ));
     }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    Ok((outputs, report))
 }
 
 /// "30, 50, 80".

@@ -13,9 +13,8 @@ use serde::Serialize;
 
 use super::{csv_table, prepare, progress_bar};
 use crate::grid::parse_grid;
-use crate::load::located;
+use crate::load::{located, ScenarioText};
 use crate::output::Outputs;
-use crate::say;
 
 /// The speeds of Fig. 21 [km/h]: 30–200 in steps of 10.
 fn fig21_speeds() -> Vec<f64> {
@@ -48,6 +47,25 @@ pub fn noise_sweep_command(
     input: Option<DefectInput>,
     out: &Path,
 ) -> Result<()> {
+    let scenario = ScenarioText::read_optional(scenario)?;
+    let grid = (speeds_kmh, loads_kn);
+    let (outputs, report) = noise_sweep_outputs(scenario.as_ref(), grid, input, true, true)?;
+    outputs.write_and_report(out, report)
+}
+
+/// The files of `railnoise noise-sweep` over the grid (`--speeds-kmh`, `--loads-kn`), with
+/// `figures` its plots, and the lines it prints; a progress bar on standard error if
+/// `progress`.
+///
+/// # Errors
+/// As the command's.
+pub fn noise_sweep_outputs(
+    scenario: Option<&ScenarioText>,
+    (speeds_kmh, loads_kn): (Option<&str>, Option<&str>),
+    input: Option<DefectInput>,
+    figures: bool,
+    progress: bool,
+) -> Result<(Outputs, Vec<String>)> {
     let prepared = prepare(
         scenario,
         NOISE_FIG21_SCENARIO,
@@ -76,7 +94,7 @@ pub fn noise_sweep_command(
     if with_x0 {
         steps += noise_sweep_steps(&defects, speeds.len(), loads.len());
     }
-    let progress = progress_bar(steps, "runs and spectra");
+    let progress = progress_bar(steps, "runs and spectra", progress);
     let tick = || progress.inc(1);
     let run = |sources: &[NoiseSource], input| {
         located(
@@ -95,7 +113,7 @@ pub fn noise_sweep_command(
     progress.finish_and_clear();
     let groups = curves_of(&outcomes);
     let slopes: Vec<SlopeRow> = groups.iter().map(|g| slope_of(g)).collect();
-    let mut outputs = Outputs::default();
+    let mut outputs = Outputs::new(figures);
     outputs.add(
         "noise_sweep.csv",
         csv_table(
@@ -104,31 +122,27 @@ pub fn noise_sweep_command(
         )?,
     );
     outputs.add("noise_slopes.csv", slopes_csv(&slopes)?);
-    outputs.add_figure("noise_sweep", sweep_figure(&groups, &loads, false)?);
+    outputs.add_figure_with("noise_sweep", || sweep_figure(&groups, &loads, false))?;
     if with_x0 {
-        outputs.add_figure("noise_sweep_x0", sweep_figure(&groups, &loads, true)?);
+        outputs.add_figure_with("noise_sweep_x0", || sweep_figure(&groups, &loads, true))?;
     }
-    let written = outputs.write(out)?;
-    say(format!(
+    let mut report = vec![format!(
         "{}: {} sources × {} speeds × {} loads",
         prepared.source,
         prepared.sources.len(),
         speeds.len(),
         loads.len()
-    ));
+    )];
     for s in &slopes {
         let slope = s
             .total_db_per_decade
             .map_or("-".to_string(), |v| format!("{v:.1}"));
-        say(format!(
+        report.push(format!(
             "  {}, {} kN: L_WA rises {slope} dB per decade of speed over {}–{} km/h",
             s.source, s.load_kn, s.from_kmh, s.to_kmh
         ));
     }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    Ok((outputs, report))
 }
 
 /// The outcomes of one source at one load, over the speeds in order.

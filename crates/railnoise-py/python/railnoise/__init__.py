@@ -47,6 +47,13 @@ __all__ = [
     "track",
     "wheel_modes",
     "hybrid_check",
+    "NoiseResult",
+    "NoiseSweepResult",
+    "RadiationResult",
+    "noise",
+    "noise_sweep",
+    "radiation",
+    "cnossos_cases",
 ]
 
 
@@ -313,3 +320,129 @@ def hybrid_check(scenario: ScenarioLike = None, grid: bool = False, progress: bo
     ``grid`` the Fig. 17 grid; the columns of ``hybrid.csv`` (``hybrid_grid.csv``)."""
     files = _native.hybrid_check(_arg(_scenario(scenario)), grid, progress)
     return next(iter(_tables(files).values()))
+
+
+def _grid(values: Optional[Iterable[float]], name: str) -> Optional[str]:
+    """Numbers as the command line's comma list; each float's repr reads back exactly."""
+    if values is None:
+        return None
+    return ",".join(repr(v) for v in _floats(values, name))
+
+
+@dataclass
+class NoiseResult:
+    """What ``railnoise noise`` writes, in memory."""
+
+    #: ``noise.csv``: per source, speed and band, the sound power of wheel, rail, sleepers.
+    levels: pd.DataFrame
+    #: ``noise_components.csv``: the vertical and lateral parts of each.
+    components: pd.DataFrame
+    #: ``noise_sensitivity.csv``: how the levels move with the model's inputs.
+    sensitivity: pd.DataFrame
+    #: ``noise_summary.json``: A-weighted levels and the inputs the model used.
+    summary: dict
+    #: ``cnossos.csv`` when the scenario has a ``[cnossos]`` table, else None.
+    cnossos: Optional[pd.DataFrame]
+
+
+def noise(
+    scenario: ScenarioLike = None,
+    speeds_kmh: Optional[Iterable[float]] = None,
+    input: Optional[str] = None,
+    progress: bool = True,
+) -> NoiseResult:
+    """The sound power of one wheel and its track from each source of a scenario, its rolling
+    roughness and its defects (``railnoise noise``, section 6.2).
+
+    Args:
+        scenario: a scenario, path or dictionary; None for the built-in Fig. 20 case (a new
+            2 mm flat beside tread-braked roughness, 100 kN, 80 km/h).
+        speeds_kmh: speeds [km/h]; the scenario's ``speed_kmh`` for None.
+        input: what excites the model for a defect: ``"equivalent-roughness"`` (eq. 10, the
+            paper's method) or ``"x0"``; the scenario's ``[noise] input`` for None.
+        progress: a progress bar on standard error.
+    """
+    files = _native.noise(_arg(_scenario(scenario)), _grid(speeds_kmh, "speeds_kmh"), input, progress)
+    tables = _tables(files)
+    return NoiseResult(
+        levels=tables["noise.csv"],
+        components=tables["noise_components.csv"],
+        sensitivity=tables["noise_sensitivity.csv"],
+        summary=tables["noise_summary.json"],
+        cnossos=tables.get("cnossos.csv"),
+    )
+
+
+@dataclass
+class NoiseSweepResult:
+    """What ``railnoise noise-sweep`` writes, in memory."""
+
+    #: ``noise_sweep.csv``: A-weighted levels of every source, speed and load.
+    levels: pd.DataFrame
+    #: ``noise_slopes.csv``: their slopes against speed [dB per decade].
+    slopes: pd.DataFrame
+
+
+def noise_sweep(
+    scenario: ScenarioLike = None,
+    speeds_kmh: Optional[Iterable[float]] = None,
+    loads_kn: Optional[Iterable[float]] = None,
+    input: Optional[str] = None,
+    progress: bool = True,
+) -> NoiseSweepResult:
+    """The A-weighted sound power of every source over speeds [km/h] × loads [kN], with its
+    slopes against speed (``railnoise noise-sweep``, Figs. 21–23). None takes the scenario's
+    ``[noise]`` grid (Fig. 21's 30–200 km/h without one) and load; None for the scenario is
+    the built-in Fig. 21 sweep. ``input="x0"`` adds each flat's rows from its x₀ input."""
+    files = _native.noise_sweep(
+        _arg(_scenario(scenario)),
+        _grid(speeds_kmh, "speeds_kmh"),
+        _grid(loads_kn, "loads_kn"),
+        input,
+        progress,
+    )
+    tables = _tables(files)
+    return NoiseSweepResult(levels=tables["noise_sweep.csv"], slopes=tables["noise_slopes.csv"])
+
+
+@dataclass
+class RadiationResult:
+    """What ``railnoise radiation`` writes, in memory."""
+
+    #: ``rail_radiation.csv``: the rail's radiation efficiencies per band.
+    rail: pd.DataFrame
+    #: ``sleeper_radiation.csv``: the sleeper's.
+    sleeper: pd.DataFrame
+    #: ``wheel_radiation.csv``: each wheel mode's per band (None with ``skip_wheel``).
+    wheel: Optional[pd.DataFrame]
+    #: ``radiation.json``: the wheel's table, as ``[radiation] radiation_file`` reads it back.
+    wheel_table: Optional[dict]
+
+
+def radiation(scenario: ScenarioLike = None, skip_wheel: bool = False) -> RadiationResult:
+    """Radiation efficiencies of the rail, the sleeper and the wheel's modes per band
+    (``railnoise radiation``); the default track and wheel for None. The wheel's, by
+    boundary elements, take longest: ``skip_wheel`` leaves them out."""
+    tables = _tables(_native.radiation(_arg(_scenario(scenario)), skip_wheel))
+    return RadiationResult(
+        rail=tables["rail_radiation.csv"],
+        sleeper=tables["sleeper_radiation.csv"],
+        wheel=tables.get("wheel_radiation.csv"),
+        wheel_table=tables.get("radiation.json"),
+    )
+
+
+def cnossos_cases(cases: Union[pd.DataFrame, str, os.PathLike]) -> pd.DataFrame:
+    """The CNOSSOS-EU railway emission of each case of a table in the format of the
+    Commission's test workbook (``railnoise cnossos --cases``): its input columns as given,
+    then the octave levels and the total [dB re 1 pW/m] to two decimals.
+
+    ``cases`` is a DataFrame with the workbook's columns, or the path of its CSV file.
+    """
+    if isinstance(cases, pd.DataFrame):
+        text, name = cases.to_csv(index=False), "<DataFrame>"
+    else:
+        text, name = _native.read_cases(os.fspath(cases))
+    files = _native.cnossos_cases(text, name)
+    return pd.read_csv(io.BytesIO(dict(files)["cnossos_cases.csv"]), keep_default_na=False,
+                       na_values=[""], **_EXACT)
