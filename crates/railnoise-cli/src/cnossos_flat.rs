@@ -12,10 +12,9 @@ use railnoise::spectrum::Band;
 use railnoise::study::sweep;
 
 use crate::grid::parse_grid;
-use crate::load::located;
+use crate::load::{located, ScenarioText};
 use crate::noise::csv_table;
 use crate::output::Outputs;
-use crate::say;
 
 /// Shortest wavelength of the directive's grid, the lower edge of its 0.8 mm band
 /// (10^{j/10} mm × 10^{−1/20}) [m].
@@ -47,7 +46,22 @@ pub fn cnossos_flat(
     loads_kn: Option<&str>,
     out: &Path,
 ) -> Result<()> {
-    let loaded = crate::load::load_text(
+    let scenario = ScenarioText::read_optional(scenario)?;
+    let (outputs, report) = cnossos_flat_outputs(scenario.as_ref(), speeds_kmh, loads_kn)?;
+    outputs.write_and_report(out, report)
+}
+
+/// The files of `railnoise cnossos-flat` over the grids (`--speeds-kmh`, `--loads-kn`) and
+/// the lines it prints.
+///
+/// # Errors
+/// As the command's.
+pub fn cnossos_flat_outputs(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: Option<&str>,
+    loads_kn: Option<&str>,
+) -> Result<(Outputs, Vec<String>)> {
+    let loaded = crate::load::load_input(
         scenario,
         NOISE_FIG20_SCENARIO,
         "the built-in Fig. 20 case (new 2 mm flat, 100 kN, 80 km/h)",
@@ -161,16 +175,10 @@ pub fn cnossos_flat(
             level_rows,
         )?,
     );
-    let written = outputs.write(out)?;
-    say(format!(
+    let mut report = vec![format!(
         "{source}: {} vehicle axles, the flats' equivalent roughness as impact roughness (no contact filter: eq. 10 holds the contact)",
         vehicle.axles
-    ));
-    for line in lines {
-        say(line);
-    }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    )];
+    report.extend(lines);
+    Ok((outputs, report))
 }

@@ -110,13 +110,8 @@ pub struct Loaded {
     pub cases: Vec<Case>,
 }
 
-/// Reads, parses and checks a scenario file, without building its cases; prints the warnings
-/// of values let through by `allow_out_of_range`.
-pub fn load_scenario(path: &Path) -> Result<(String, Scenario)> {
-    parse_scenario(&ScenarioText::read(path)?)
-}
-
-/// As [`load_scenario`], from text.
+/// Parses and checks a scenario, without building its cases; prints the warnings of values
+/// let through by `allow_out_of_range`.
 pub fn parse_scenario(input: &ScenarioText) -> Result<(String, Scenario)> {
     let scenario = located(&input.source, Scenario::from_toml(&input.text))?;
     warn(&located(&input.source, scenario.check())?);

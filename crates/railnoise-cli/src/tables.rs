@@ -139,3 +139,25 @@ pub fn read_cases(path: &std::path::Path) -> Result<(String, String)> {
         crate::cnossos::cases_name(path),
     ))
 }
+
+/// `railnoise wheel`: `wheel_receptance.csv`.
+///
+/// # Errors
+/// As the command's.
+pub fn wheel(scenario: Option<&ScenarioText>) -> Result<Files> {
+    Ok(crate::wheel::wheel_outputs(scenario, false)?.0.into_files())
+}
+
+/// `railnoise cnossos-flat`: `cnossos_flat_roughness.csv` and `cnossos_flat.csv` over the
+/// grids (as `--speeds-kmh` and `--loads-kn` read them; the scenario's for `None`).
+///
+/// # Errors
+/// As the command's.
+pub fn cnossos_flat(
+    scenario: Option<&ScenarioText>,
+    speeds_kmh: Option<&str>,
+    loads_kn: Option<&str>,
+) -> Result<Files> {
+    let (outputs, _) = crate::cnossos_flat::cnossos_flat_outputs(scenario, speeds_kmh, loads_kn)?;
+    Ok(outputs.into_files())
+}

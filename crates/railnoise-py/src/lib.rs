@@ -316,6 +316,26 @@ fn hybrid_check(
     })
 }
 
+/// `railnoise wheel`.
+#[pyfunction]
+fn wheel(py: Python<'_>, scenario: ScenarioArg) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    command(py, scenario, tables::wheel)
+}
+
+/// `railnoise cnossos-flat` over grids (`--speeds-kmh` and `--loads-kn`'s text).
+#[pyfunction]
+#[pyo3(signature = (scenario, speeds_kmh = None, loads_kn = None))]
+fn cnossos_flat(
+    py: Python<'_>,
+    scenario: ScenarioArg,
+    speeds_kmh: Option<String>,
+    loads_kn: Option<String>,
+) -> PyResult<Vec<(String, Py<PyBytes>)>> {
+    command(py, scenario, |scenario| {
+        tables::cnossos_flat(scenario, speeds_kmh.as_deref(), loads_kn.as_deref())
+    })
+}
+
 /// The defect input of the noise stage, as `--input` reads it.
 fn defect_input(input: Option<&str>) -> PyResult<Option<DefectInput>> {
     match input {
@@ -409,6 +429,8 @@ fn _railnoise(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(track, module)?)?;
     module.add_function(wrap_pyfunction!(wheel_modes, module)?)?;
     module.add_function(wrap_pyfunction!(hybrid_check, module)?)?;
+    module.add_function(wrap_pyfunction!(wheel, module)?)?;
+    module.add_function(wrap_pyfunction!(cnossos_flat, module)?)?;
     module.add_function(wrap_pyfunction!(noise, module)?)?;
     module.add_function(wrap_pyfunction!(noise_sweep, module)?)?;
     module.add_function(wrap_pyfunction!(radiation, module)?)?;

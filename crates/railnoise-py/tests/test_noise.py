@@ -67,6 +67,17 @@ def test_cnossos_cases_from_a_file_and_from_a_dataframe(run_cli):
     pd.testing.assert_frame_equal(from_frame[levels], from_file[levels], check_exact=True)
 
 
+def test_wheel_and_cnossos_flat_write_the_cli_files(run_cli):
+    code, stderr, out = run_cli("wheel", str(FIG20))
+    tables = assert_same(code, stderr, out, lambda: native.wheel(scenario_arg(FIG20)))
+    pd.testing.assert_frame_equal(railnoise.wheel_receptance(FIG20), tables["wheel_receptance.csv"])
+    code, stderr, out = run_cli("cnossos-flat", "--speeds-kmh", "50,100", "--loads-kn", "50")
+    tables = assert_same(code, stderr, out, lambda: native.cnossos_flat(None, "50.0,100.0", "50.0"))
+    result = railnoise.cnossos_flat(None, [50, 100], [50])
+    pd.testing.assert_frame_equal(result.levels, tables["cnossos_flat.csv"], check_exact=True)
+    pd.testing.assert_frame_equal(result.roughness, tables["cnossos_flat_roughness.csv"], check_exact=True)
+
+
 @pytest.mark.parametrize(
     "call",
     [

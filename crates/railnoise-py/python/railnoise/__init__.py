@@ -54,6 +54,9 @@ __all__ = [
     "noise_sweep",
     "radiation",
     "cnossos_cases",
+    "CnossosFlatResult",
+    "wheel_receptance",
+    "cnossos_flat",
 ]
 
 
@@ -446,3 +449,36 @@ def cnossos_cases(cases: Union[pd.DataFrame, str, os.PathLike]) -> pd.DataFrame:
     files = _native.cnossos_cases(text, name)
     return pd.read_csv(io.BytesIO(dict(files)["cnossos_cases.csv"]), keep_default_na=False,
                        na_values=[""], **_EXACT)
+
+
+def wheel_receptance(scenario: ScenarioLike = None) -> pd.DataFrame:
+    """The contact-point receptances of the wheel models, like Fig. 8 (``railnoise wheel``):
+    the paper's two lumped wheels, the scenario's own chain if it has one, and its modal wheel
+    (the UIC 920 mm preset for None); the columns of ``wheel_receptance.csv``."""
+    return _tables(_native.wheel(_arg(_scenario(scenario))))["wheel_receptance.csv"]
+
+
+@dataclass
+class CnossosFlatResult:
+    """What ``railnoise cnossos-flat`` writes, in memory."""
+
+    #: ``cnossos_flat_roughness.csv``: each flat's R_eq per CNOSSOS-EU wavelength band.
+    roughness: pd.DataFrame
+    #: ``cnossos_flat.csv``: the vehicle's CNOSSOS-EU levels without and with the flats.
+    levels: pd.DataFrame
+
+
+def cnossos_flat(
+    scenario: ScenarioLike = None,
+    speeds_kmh: Optional[Iterable[float]] = None,
+    loads_kn: Optional[Iterable[float]] = None,
+) -> CnossosFlatResult:
+    """A flat's equivalent roughness (eq. 10) carried into the CNOSSOS-EU railway model as
+    impact roughness (``railnoise cnossos-flat``): the vehicle's levels without and with the
+    flats, at speeds [km/h] and loads [kN] (the scenario's for None); the built-in Fig. 20
+    case for no scenario."""
+    files = _native.cnossos_flat(
+        _arg(_scenario(scenario)), _grid(speeds_kmh, "speeds_kmh"), _grid(loads_kn, "loads_kn")
+    )
+    tables = _tables(files)
+    return CnossosFlatResult(roughness=tables["cnossos_flat_roughness.csv"], levels=tables["cnossos_flat.csv"])
