@@ -18,20 +18,15 @@ CASES = REPO / "crates" / "railnoise" / "data" / "cnossos_rail_emission_cases_20
 
 
 def test_noise_gives_the_cli_numbers(run_cli):
-    code, stderr, out = run_cli("noise", str(FIG20), "--speeds-kmh", "50,80")
+    code, stderr, out = run_cli("noise", str(FIG20), "--speeds-kmh", "50,80", "--input", "x0")
     assert code == 0, stderr
-    result = railnoise.noise(FIG20, [50, 80], progress=False)
+    result = railnoise.noise(FIG20, [50, 80], input="x0", progress=False)
     assert_frame_is_file(result.levels, (out / "noise.csv").read_bytes())
     assert_frame_is_file(result.components, (out / "noise_components.csv").read_bytes())
     assert_frame_is_file(result.sensitivity, (out / "noise_sensitivity.csv").read_bytes())
     assert result.summary == json.loads((out / "noise_summary.json").read_bytes())
     assert result.cnossos is None
     assert sorted(result.levels["speed_kmh"].unique()) == [50, 80]
-
-
-def test_the_built_in_noise_case_writes_the_cli_files(run_cli):
-    code, stderr, out = run_cli("noise", "--input", "x0")
-    assert_same(code, stderr, out, lambda: native.noise(None, None, "x0", False))
 
 
 def test_noise_sweep_writes_the_cli_files(run_cli):

@@ -6,6 +6,7 @@ import csv
 import io
 import json
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -88,7 +89,6 @@ def test_hybrid_check_writes_the_cli_files(path, run_cli):
     [
         (["run"], lambda: native.run(None, "decimated")),
         (["track"], lambda: native.track(None)),
-        (["wheel-modes"], lambda: native.wheel_modes(None)),
         (["hybrid-check"], lambda: native.hybrid_check(None, False, False)),
     ],
     ids=lambda v: v[0] if isinstance(v, list) else "",
@@ -117,12 +117,14 @@ def test_the_public_functions_return_those_tables():
     assert_frame_is_file(hybrid, dict(native.hybrid_check(scenario_arg(path), False, False))["hybrid.csv"])
 
 
-def test_wheel_modes_returns_its_tables():
+def test_wheel_modes_returns_the_cli_tables(run_cli):
+    # The preset wheel of the built-in case, through the public function.
+    code, stderr, out = run_cli("wheel-modes")
+    assert code == 0, stderr
     result = railnoise.wheel_modes()
-    files = dict(native.wheel_modes(None))
-    assert_frame_is_file(result.modes, files["modes.csv"])
-    assert result.modal_data == json.loads(files["modes.json"])
-    assert_frame_is_file(result.receptance, files["modal_wheel_receptance.csv"])
+    assert_frame_is_file(result.modes, (out / "modes.csv").read_bytes())
+    assert result.modal_data == json.loads((out / "modes.json").read_bytes())
+    assert_frame_is_file(result.receptance, (out / "modal_wheel_receptance.csv").read_bytes())
 
 
 def test_sweep_writes_the_cli_files(run_cli):
@@ -144,17 +146,19 @@ def test_sweep_writes_the_cli_files(run_cli):
 
 def assert_frame_is_file(frame, data):
     """Every cell of the DataFrame is the file's: text cells equal, numbers equal to the float
-    of the text written (parsed here by Python itself, not by pandas), empty cells missing."""
+    of the text written (parsed by numpy's correctly rounded conversion, not by pandas), empty
+    cells missing."""
     rows = list(csv.reader(io.StringIO(data.decode())))
     assert list(frame.columns) == rows[0]
     assert len(frame) == len(rows) - 1
+    cells = np.array(rows[1:], dtype=object).reshape(len(rows) - 1, len(rows[0]))
     for column, name in enumerate(rows[0]):
-        values = frame[name].tolist()
-        for row, value in zip(rows[1:], values):
-            cell = row[column]
-            if cell == "":
-                assert pd.isna(value), (name, cell)
-            elif isinstance(value, str):
-                assert value == cell, (name, cell)
-            else:
-                assert float(value) == float(cell), (name, cell, value)
+        written = cells[:, column].astype(str)
+        values = frame[name]
+        empty = written == ""
+        assert (values[empty].isna()).all(), name
+        if values.dtype == object or pd.api.types.is_string_dtype(values):
+            assert (values[~empty].astype(str).to_numpy() == written[~empty]).all(), name
+        else:
+            expected = written[~empty].astype(float)
+            assert np.array_equal(values[~empty].to_numpy(dtype=float), expected), name
