@@ -94,6 +94,23 @@ impl ScenarioText {
         path.map(Self::read).transpose()
     }
 
+    /// `input`, or for `None` the built-in scenario `default`, named `default_name` in
+    /// messages (its named files are read from the working directory).
+    pub fn or_built_in<'a>(
+        input: Option<&'a ScenarioText>,
+        default: &str,
+        default_name: &str,
+    ) -> std::borrow::Cow<'a, ScenarioText> {
+        match input {
+            Some(input) => std::borrow::Cow::Borrowed(input),
+            None => std::borrow::Cow::Owned(ScenarioText {
+                source: default_name.to_string(),
+                text: default.to_string(),
+                directory: PathBuf::new(),
+            }),
+        }
+    }
+
     /// Reads a file this scenario names under `key`, relative to its directory.
     pub fn read_named(&self, key: &str, name: &str) -> Result<String, String> {
         read_named(&self.directory, key, name)
@@ -113,9 +130,17 @@ pub struct Loaded {
 /// Parses and checks a scenario, without building its cases; prints the warnings of values
 /// let through by `allow_out_of_range`.
 pub fn parse_scenario(input: &ScenarioText) -> Result<(String, Scenario)> {
-    let scenario = located(&input.source, Scenario::from_toml(&input.text))?;
-    warn(&located(&input.source, scenario.check())?);
+    let (scenario, warnings) = parse_and_check(input)?;
+    warn(&warnings);
     Ok((input.source.clone(), scenario))
+}
+
+/// A scenario parsed and checked against the ranges of its values, with the notes of
+/// implausible values let through by `allow_out_of_range`.
+pub fn parse_and_check(input: &ScenarioText) -> Result<(Scenario, Vec<String>)> {
+    let scenario = located(&input.source, Scenario::from_toml(&input.text))?;
+    let warnings = located(&input.source, scenario.check())?;
+    Ok((scenario, warnings))
 }
 
 /// Names the scenario an error came from, so that every message starts with the file.
@@ -156,18 +181,7 @@ pub fn load_input(
     default: &str,
     default_name: &str,
 ) -> Result<Loaded> {
-    let built_in;
-    let input = match input {
-        Some(input) => input,
-        None => {
-            built_in = ScenarioText {
-                source: default_name.to_string(),
-                text: default.to_string(),
-                directory: PathBuf::new(),
-            };
-            &built_in
-        }
-    };
+    let input = ScenarioText::or_built_in(input, default, default_name);
     let source = input.source.clone();
     let scenario = located(&source, Scenario::from_toml(&input.text))?;
     let read_file = |name: &str| input.read_named("file", name);

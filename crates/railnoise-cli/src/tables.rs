@@ -5,9 +5,8 @@ use anyhow::Result;
 use railnoise::scenario::DefectInput;
 use railnoise::study::HistoryRows;
 
+use crate::load::load_from;
 pub use crate::load::ScenarioText;
-use crate::load::{load_from, located};
-use railnoise::scenario::Scenario;
 
 /// Files by name, in the order the command writes them.
 pub type Files = Vec<(String, Vec<u8>)>;
@@ -45,8 +44,7 @@ pub fn sweep(
 /// # Errors
 /// A scenario that does not parse, or a value out of its range.
 pub fn check(scenario: &ScenarioText) -> Result<Vec<String>> {
-    let parsed = located(&scenario.source, Scenario::from_toml(&scenario.text))?;
-    located(&scenario.source, parsed.check())
+    Ok(crate::load::parse_and_check(scenario)?.1)
 }
 
 /// `railnoise track`: `track_receptance.csv` and `track_fit.json`.

@@ -1,7 +1,7 @@
 //! `railnoise noise` and `railnoise noise-sweep`: sound power of one wheel and its track from
 //! each source of a scenario (its rolling roughness and its defects), section 6.2.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::Result;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -33,21 +33,11 @@ struct Prepared {
 /// model: the wheel's modes, its radiation (file, the shipped preset table, or computed), the
 /// rail and sleeper radiation.
 fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -> Result<Prepared> {
-    let (source, text, directory) = match scenario {
-        Some(input) => (
-            input.source.clone(),
-            input.text.clone(),
-            input.directory.clone(),
-        ),
-        None => (
-            default_name.to_string(),
-            default.to_string(),
-            PathBuf::new(),
-        ),
-    };
-    let scenario = located(&source, Scenario::from_toml(&text))?;
+    let input = ScenarioText::or_built_in(scenario, default, default_name);
+    let (source, text, directory) = (input.source.clone(), &input.text, &input.directory);
+    let scenario = located(&source, Scenario::from_toml(text))?;
     crate::load::warn(&located(&source, scenario.check())?);
-    let read_file = |name: &str| read_named(&directory, "file", name);
+    let read_file = |name: &str| read_named(directory, "file", name);
     let sources = located(&source, noise_sources(&scenario, &read_file))?;
     let warnings: Vec<String> = sources
         .iter()
@@ -59,7 +49,7 @@ fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -
         .collect();
     crate::load::warn(&warnings);
     let radius = scenario.wheel_radius_or_default();
-    let wheel = wheel_of(&scenario.modal_wheel, radius, &directory, &source)?;
+    let wheel = wheel_of(&scenario.modal_wheel, radius, directory, &source)?;
     let settings = located(&source, scenario.radiation.settings())?;
     let bands = radiation_bands();
     let (table, table_source) = table(
@@ -67,10 +57,10 @@ fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -
         &settings,
         &bands,
         scenario.radiation.radiation_file.as_deref(),
-        (&directory, &source),
+        (directory, &source),
         true,
     )?;
-    let (outline, _) = crate::radiation::rail_outline(&scenario.radiation, &directory, &source)?;
+    let (outline, _) = crate::radiation::rail_outline(&scenario.radiation, directory, &source)?;
     let setup = located(
         &source,
         NoiseSetup::new(&scenario, wheel, &table, &outline, &bands),
