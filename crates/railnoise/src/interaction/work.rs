@@ -103,33 +103,47 @@ impl WorkEstimate {
     }
 }
 
-/// The least even count ≥ `n` with no prime factor above 7, for counts a history may hold
+/// The least even count ≥ ⌊`n`⌋ with no prime factor above 7, for counts a history may hold
 /// (larger or non-finite counts are returned as they are, for the limit to refuse).
 ///
 /// The spectra of a revolution are a discrete Fourier transform of its N samples. Of an N with
 /// a large prime factor, the transform (Bluestein's) and its planning cost several times that
 /// of a 7-smooth N, and more than the integration itself: so a revolution at the automatic
-/// step is cut into the next such count of steps (a step the user gave is kept as asked). They lie within about 1 % of each other at the counts of a revolution
-/// (10⁴–10⁶), so the step shrinks by about that much, and a run's error with it.
+/// step is cut into the next such count of steps (a step the user gave is kept as asked).
+/// They lie within about 1 % of each other at the counts of a revolution (10⁴–10⁶), so the
+/// step shrinks by about that much, and a run's error with it.
 pub fn fft_friendly_count(n: f64) -> f64 {
     if !(n.is_finite() && n >= 1.0 && n <= MAX_STEPS_CEILING as f64) {
         return n;
     }
-    let mut count = n as u64;
-    count += count % 2;
-    while !is_seven_smooth(count) {
-        count += 2;
-    }
-    count as f64
+    least_even_seven_smooth(n as u64) as f64
 }
 
-fn is_seven_smooth(mut n: u64) -> bool {
-    for p in [2, 3, 5, 7] {
-        while n.is_multiple_of(p) {
-            n /= p;
+/// The least 2^a 3^b 5^c 7^d ≥ `n` with a ≥ 1, found over the products of 3, 5 and 7 (each
+/// times its least power of two that reaches `n`): O(log³ n) candidates, where a scan of
+/// the even numbers would take the gap between smooth numbers, billions of steps near 10¹².
+fn least_even_seven_smooth(n: u64) -> u64 {
+    let n = u128::from(n.max(2));
+    let mut best = u128::MAX;
+    let mut odd_7 = 1u128;
+    while odd_7 < 2 * n {
+        let mut odd_5 = odd_7;
+        while odd_5 < 2 * n {
+            let mut odd_3 = odd_5;
+            while odd_3 < 2 * n {
+                let mut count = 2 * odd_3;
+                while count < n {
+                    count *= 2;
+                }
+                best = best.min(count);
+                odd_3 *= 3;
+            }
+            odd_5 *= 5;
         }
+        odd_7 *= 7;
     }
-    n == 1
+    // best ≤ the least power of two ≥ 2n, which fits as n ≤ MAX_STEPS_CEILING.
+    best as u64
 }
 
 /// Checks a limit of steps: at least one, and one a history could hold.
@@ -154,6 +168,15 @@ pub(crate) fn check_limit(limit: u64) -> Result<()> {
 mod tests {
     use super::*;
 
+    fn is_seven_smooth(mut n: u64) -> bool {
+        for p in [2, 3, 5, 7] {
+            while n.is_multiple_of(p) {
+                n /= p;
+            }
+        }
+        n == 1
+    }
+
     #[test]
     fn counts_are_even_seven_smooth_and_close() {
         assert_eq!(fft_friendly_count(64.0), 64.0);
@@ -171,6 +194,23 @@ mod tests {
                 count >= n as f64 && count <= 1.021 * n as f64,
                 "{n} -> {count}"
             );
+        }
+    }
+
+    #[test]
+    fn the_count_is_the_least_even_seven_smooth_one_up_to_the_ceiling() {
+        let by_scan = |n: u64| (n.max(2)..).find(|&c| c % 2 == 0 && is_seven_smooth(c));
+        for n in (1..20_000).chain((1_000_000..1_001_000).map(|n| n * 37)) {
+            assert_eq!(Some(least_even_seven_smooth(n)), by_scan(n), "{n}");
+        }
+        // Where smooth numbers are far apart, and at the largest count allowed.
+        for n in [2_340_000_000_000, MAX_STEPS_CEILING] {
+            let count = least_even_seven_smooth(n);
+            assert!(
+                count >= n && count.is_multiple_of(2) && is_seven_smooth(count),
+                "{n}"
+            );
+            assert!((count as f64) < 1.01 * n as f64, "{n} -> {count}");
         }
     }
 
