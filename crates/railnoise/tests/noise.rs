@@ -2,10 +2,13 @@
 //! finite-element wheel (a few of its modes, three bands, to keep the radiation cheap), the
 //! Table 1 track and the UIC 60.
 
+mod common;
+
+use common::preset_wheel;
 use railnoise::contact::{lateral_contact_stiffness, ContactGeometry};
 use railnoise::noise::{BandPower, NoiseModel};
 use railnoise::radiation::{uic60_outline, Section};
-use railnoise::scenario::{ModalWheelSpec, RadiationSpec};
+use railnoise::scenario::RadiationSpec;
 use railnoise::spectrum::{bands_between, Band};
 use railnoise::study::{rail_radiation, sleeper_radiation, wheel_radiation, WheelRadiationTable};
 use railnoise::track::{ContactPoint, CoupledTrack};
@@ -26,9 +29,7 @@ struct Setup {
 /// The preset wheel's n = 2, 3 axial and n = 0 radial modes at the 250 Hz, 1 kHz and 2 kHz
 /// bands, under 100 kN.
 fn setup(keep_axial_shapes: bool) -> Setup {
-    let mut wheel = ModalWheelSpec::default()
-        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-        .unwrap();
+    let mut wheel = preset_wheel().clone();
     wheel.modes.retain(|m| {
         (m.family == ModeFamily::Axial && m.nodal_circles == 0 && [2, 3].contains(&m.order))
             || (m.family == ModeFamily::Radial && m.order == 0)
@@ -162,13 +163,13 @@ fn cnossos_column(text: &str, column: &str) -> Vec<(f64, f64)> {
 /// * the rail dominates from 630 Hz to 2 kHz and the wheel from 2.5 kHz to 5 kHz.
 #[test]
 fn one_axle_is_within_5_db_of_cnossos_where_the_models_share_their_physics() {
-    let wheel = ModalWheelSpec::default()
-        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-        .unwrap();
+    let wheel = preset_wheel().clone();
     let bands = railnoise::study::radiation_bands();
     let settings = RadiationSpec::default().settings().unwrap();
-    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
-    let radiator = WheelRadiator::new(&WheelRadiationTable::new(&wheel, &settings, rows)).unwrap();
+    // The shipped table of the preset wheel, which `wheel_radiation.rs` checks against the
+    // boundary elements (12 s) to round-off.
+    let table = WheelRadiationTable::preset_for(&wheel, &settings, &bands).unwrap();
+    let radiator = WheelRadiator::new(&table).unwrap();
     let mut s = setup(true);
     s.rail = rail_radiation(&uic60_outline(), &settings, &bands).unwrap();
     s.sleeper = sleeper_radiation(&settings, &bands);

@@ -2,9 +2,12 @@
 //! finite-element wheel (the UIC 920 mm preset at its default mesh), and the table that
 //! caches it.
 
+mod common;
+
+use common::preset_wheel;
 use num_complex::Complex64;
 use railnoise::radiation::RingRadiator;
-use railnoise::scenario::{ModalWheelSpec, RadiationSpec};
+use railnoise::scenario::RadiationSpec;
 use railnoise::spectrum::Band;
 use railnoise::study::{
     radiation_bands, wheel_meridian, wheel_radiation, RadiationSettings, WheelRadiationRow,
@@ -12,12 +15,6 @@ use railnoise::study::{
 };
 use railnoise::wheel::{ModalWheel, ModeFamily, WheelMode};
 use railnoise::Error;
-
-fn preset_wheel() -> ModalWheel {
-    ModalWheelSpec::default()
-        .modal_wheel(0.46, &|_| Err("no files".into()), &mut |_| {})
-        .expect("preset wheel")
-}
 
 fn settings(elements_per_wavelength: f64) -> RadiationSettings {
     RadiationSettings {
@@ -51,7 +48,7 @@ fn surface_velocity(mode: &WheelMode) -> Vec<[Complex64; 2]> {
 /// order of convergence is about 1, set by the corners; docs/radiation.md.)
 #[test]
 fn halving_the_element_size_changes_the_n2_and_n4_axial_modes_by_under_1_percent() {
-    let wheel = axial_modes(&preset_wheel(), &[2, 4]);
+    let wheel = axial_modes(preset_wheel(), &[2, 4]);
     let bands: Vec<Band> = radiation_bands()
         .into_iter()
         .filter(|b| b.nominal <= 5000.0)
@@ -83,7 +80,7 @@ fn halving_the_element_size_changes_the_n2_and_n4_axial_modes_by_under_1_percent
 #[test]
 fn the_wheel_conserves_energy_between_its_surface_and_the_far_field() {
     let wheel = preset_wheel();
-    let meridian = wheel_meridian(&wheel).unwrap();
+    let meridian = wheel_meridian(wheel).unwrap();
     let settings = settings(10.0);
     let pick = |family| {
         wheel
@@ -128,7 +125,7 @@ fn small_table() -> (
     Vec<Band>,
     WheelRadiationTable,
 ) {
-    let wheel = axial_modes(&preset_wheel(), &[0, 2, 3]);
+    let wheel = axial_modes(preset_wheel(), &[0, 2, 3]);
     let bands: Vec<Band> = radiation_bands()
         .into_iter()
         .filter(|b| [250.0, 1000.0, 4000.0].contains(&b.nominal))
@@ -186,7 +183,7 @@ fn the_radiation_table_reads_back_and_knows_its_wheel() {
 
 #[test]
 fn a_wheel_without_its_surface_shapes_cannot_radiate() {
-    let mut wheel = axial_modes(&preset_wheel(), &[2]);
+    let mut wheel = axial_modes(preset_wheel(), &[2]);
     wheel.modes[0].surface_shape.clear();
     let error = wheel_radiation(&wheel, &settings(10.0), &radiation_bands(), &|| {}).unwrap_err();
     assert!(
@@ -201,7 +198,7 @@ fn a_wheel_without_its_surface_shapes_cannot_radiate() {
 /// million elements, 16 × 1e5 on the meridian at low frequency).
 #[test]
 fn a_mesh_beyond_the_solver_is_refused_before_it_is_built() {
-    let wheel = axial_modes(&preset_wheel(), &[2]);
+    let wheel = axial_modes(preset_wheel(), &[2]);
     let error = wheel_radiation(&wheel, &settings(1e5), &radiation_bands(), &|| {}).unwrap_err();
     assert!(
         matches!(error, Error::RadiatingBoundary { .. })
@@ -215,14 +212,18 @@ fn a_mesh_beyond_the_solver_is_refused_before_it_is_built() {
 #[test]
 fn the_shipped_preset_table_is_the_computed_one() {
     // The noise commands read the preset wheel's radiation from the shipped table instead of
-    // 12 s of boundary elements: it must be what they would compute, to round-off (the
-    // solver's sums in another order on another machine move the last digits only).
+    // 12 s of boundary elements: it must be what they would compute, to round-off. σ is a sum
+    // of terms of order one (the surface integral for a unit velocity), so its round-off is
+    // absolute: summing in another order moves every σ by about 1e-17 to 1e-16, which is 2 %
+    // of the residues near 1e-16 (high orders in the lowest bands) and under 1e-13 of σ above
+    // 1e-2. So each σ must be the computed one to 1e-9 of itself plus 1e-15 (ten rounding
+    // units), and each power to the same fraction of its power at σ = 1.
     let wheel = preset_wheel();
     let settings = settings(10.0);
     let bands = radiation_bands();
-    let shipped = WheelRadiationTable::preset_for(&wheel, &settings, &bands)
+    let shipped = WheelRadiationTable::preset_for(wheel, &settings, &bands)
         .expect("the shipped table belongs to the preset wheel, the default air and bands");
-    let rows = wheel_radiation(&wheel, &settings, &bands, &|| {}).unwrap();
+    let rows = wheel_radiation(wheel, &settings, &bands, &|| {}).unwrap();
     assert_eq!(shipped.rows.len(), rows.len());
     let worst = shipped
         .rows
@@ -230,11 +231,22 @@ fn the_shipped_preset_table_is_the_computed_one() {
         .zip(&rows)
         .map(|(a, b)| {
             assert_eq!((a.mode, a.band_hz), (b.mode, b.band_hz));
-            let relative = |x: f64, y: f64| (x - y).abs() / x.abs().max(y.abs()).max(1e-300);
-            relative(a.power_w, b.power_w).max(relative(a.sigma, b.sigma))
+            if a.sigma == 0.0 {
+                assert_eq!((b.sigma, b.power_w), (0.0, 0.0), "mode {}", a.mode);
+                return 0.0;
+            }
+            let allowed = 1e-9 * a.sigma.max(b.sigma) + 1e-15;
+            // The power at σ = 1: the mode's own surface velocity, the same in both.
+            let power_at_unit_sigma = a.power_w / a.sigma;
+            let sigma = (a.sigma - b.sigma).abs() / allowed;
+            sigma.max((a.power_w - b.power_w).abs() / (allowed * power_at_unit_sigma))
         })
         .fold(0.0, f64::max);
-    assert!(worst < 1e-9, "largest relative difference {worst:e}");
+    println!("largest difference: {worst:.3} times the allowed");
+    assert!(
+        worst <= 1.0,
+        "largest difference {worst:.3} times the allowed"
+    );
     // Another air is another table: the commands then compute it.
     let warm = RadiationSettings {
         medium: railnoise::radiation::Medium {
@@ -243,5 +255,5 @@ fn the_shipped_preset_table_is_the_computed_one() {
         },
         ..settings
     };
-    assert!(WheelRadiationTable::preset_for(&wheel, &warm, &bands).is_none());
+    assert!(WheelRadiationTable::preset_for(wheel, &warm, &bands).is_none());
 }

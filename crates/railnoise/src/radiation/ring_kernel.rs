@@ -70,9 +70,8 @@ impl RingKernel {
         (g, h)
     }
 
-    /// Adds `weight` × (g, h) × cos nφ to each order's pair of `out`.
-    fn add(&self, out: &mut [Pair], phi: f64, g: Complex64, h: Complex64, weight: f64) {
-        let c1 = phi.cos();
+    /// Adds `weight` × (g, h) × cos nφ to each order's pair of `out`, given cos φ.
+    fn add(&self, out: &mut [Pair], c1: f64, g: Complex64, h: Complex64, weight: f64) {
         let (mut previous, mut current) = (c1, 1.0); // cos(−φ), cos 0
         let mut next_order = 0;
         for (slot, &order) in out.iter_mut().zip(&self.orders) {
@@ -95,8 +94,24 @@ impl RingKernel {
         phi: f64,
         weight: f64,
     ) {
-        let (g, h) = self.point(x, y, normal, (0.5 * phi).sin().powi(2));
-        self.add(out, phi, g, h, weight);
+        self.add_point_at(out, x, y, normal, (0.5 * phi).sin(), weight);
+    }
+
+    /// [`Self::add_point`] given sin(φ/2): sin²(φ/2) places the point on the ring and
+    /// cos φ = 1 − 2 sin²(φ/2) weights the orders, so a point costs one sine besides the
+    /// kernel's own exponential.
+    fn add_point_at(
+        &self,
+        out: &mut [Pair],
+        x: [f64; 2],
+        y: [f64; 2],
+        normal: [f64; 2],
+        half_sine: f64,
+        weight: f64,
+    ) {
+        let s = half_sine * half_sine;
+        let (g, h) = self.point(x, y, normal, s);
+        self.add(out, 1.0 - 2.0 * s, g, h, weight);
     }
 
     /// Longest φ panel for the phase kR (its rate is at most k√(r_x r_y)) and cos nφ of the
@@ -156,9 +171,23 @@ impl RingKernel {
         weight: f64,
     ) {
         let h = std::f64::consts::PI / m as f64;
+        // sin(jh/2) by rotation through h/2, taken afresh every 32 points so that the
+        // rounding of the rotations (one ulp each) stays below 32 ulp.
+        let (turn_sin, turn_cos) = (0.5 * h).sin_cos();
+        let (mut sine, mut cosine) = (0.0, 1.0);
         for j in 0..=m {
+            if j > 0 {
+                (sine, cosine) = if j.is_multiple_of(32) {
+                    (0.5 * h * j as f64).sin_cos()
+                } else {
+                    (
+                        sine * turn_cos + cosine * turn_sin,
+                        cosine * turn_cos - sine * turn_sin,
+                    )
+                };
+            }
             let end = if j == 0 || j == m { 0.5 } else { 1.0 };
-            self.add_point(out, x, y, normal, h * j as f64, weight * h * end);
+            self.add_point_at(out, x, y, normal, sine, weight * h * end);
         }
     }
 

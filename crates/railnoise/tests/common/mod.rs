@@ -58,3 +58,13 @@ pub fn paper_system(load: f64) -> CoupledSystem {
     let case = shipped_case("reference.toml");
     case.with_load(load).unwrap().system
 }
+
+/// The UIC 920 mm preset wheel (its finite elements, 2 s), solved once per test binary.
+pub fn preset_wheel() -> &'static railnoise::wheel::ModalWheel {
+    static WHEEL: std::sync::OnceLock<railnoise::wheel::ModalWheel> = std::sync::OnceLock::new();
+    WHEEL.get_or_init(|| {
+        railnoise::scenario::ModalWheelSpec::default()
+            .modal_wheel(RADIUS, &|_| Err("no files".into()), &mut |_| {})
+            .expect("the preset wheel")
+    })
+}
