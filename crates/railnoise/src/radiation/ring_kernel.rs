@@ -84,23 +84,10 @@ impl RingKernel {
         }
     }
 
-    /// The point kernel at (φ, y) added to every order.
+    /// The point kernel at (φ, y) added to every order, given sin(φ/2): sin²(φ/2) places the
+    /// point on the ring and cos φ = 1 − 2 sin²(φ/2) weights the orders, so a point costs one
+    /// sine besides the kernel's own exponential.
     fn add_point(
-        &self,
-        out: &mut [Pair],
-        x: [f64; 2],
-        y: [f64; 2],
-        normal: [f64; 2],
-        phi: f64,
-        weight: f64,
-    ) {
-        self.add_point_at(out, x, y, normal, (0.5 * phi).sin(), weight);
-    }
-
-    /// [`Self::add_point`] given sin(φ/2): sin²(φ/2) places the point on the ring and
-    /// cos φ = 1 − 2 sin²(φ/2) weights the orders, so a point costs one sine besides the
-    /// kernel's own exponential.
-    fn add_point_at(
         &self,
         out: &mut [Pair],
         x: [f64; 2],
@@ -187,7 +174,7 @@ impl RingKernel {
                 };
             }
             let end = if j == 0 || j == m { 0.5 } else { 1.0 };
-            self.add_point_at(out, x, y, normal, sine, weight * h * end);
+            self.add_point(out, x, y, normal, sine, weight * h * end);
         }
     }
 
@@ -210,7 +197,8 @@ impl RingKernel {
         while a < std::f64::consts::PI {
             let b = (a + step).min(std::f64::consts::PI);
             for (t, w) in self.rule.nodes.iter().zip(&self.rule.weights) {
-                self.add_point(out, x, y, normal, a + t * (b - a), weight * w * (b - a));
+                let phi = a + t * (b - a);
+                self.add_point(out, x, y, normal, (0.5 * phi).sin(), weight * w * (b - a));
             }
             a = b;
             step = (2.0 * (b - start).max(step)).min(longest);
@@ -270,7 +258,7 @@ impl RingKernel {
                     // ×2: the mirror half φ < 0; × r_y: the ring's length element.
                     for (t, phi) in [(a * u, b * u * v), (a * u * v, b * u)] {
                         let y = along(t);
-                        self.add_point(out, x, y, normal, phi, 2.0 * y[0] * jacobian);
+                        self.add_point(out, x, y, normal, (0.5 * phi).sin(), 2.0 * y[0] * jacobian);
                     }
                 }
             }
