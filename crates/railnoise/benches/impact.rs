@@ -103,27 +103,33 @@ fn sweep_240_with_spectra(bencher: Bencher) {
     });
 }
 
-/// One point of that sweep split in two: the integration of the reference case at 80 km/h up
-/// to its settled tail (counting RK4 steps) …
-#[divan::bench]
-fn reference_point_integration(bencher: Bencher) {
+/// One point of that sweep split in two, at 10 and 80 km/h: the integration of the reference
+/// case up to its settled tail (counting RK4 steps) …
+#[divan::bench(args = [10.0, 80.0])]
+fn reference_point_integration(bencher: Bencher, speed_kmh: f64) {
     let (case, simulator, _) = reference_point();
-    let steps = simulator.run(&case.trajectory, 80.0 / 3.6).unwrap().steps;
+    let steps = simulator
+        .run(&case.trajectory, speed_kmh / 3.6)
+        .unwrap()
+        .steps;
     bencher.counter(ItemsCount::new(steps)).bench(|| {
         simulator
-            .run(&case.trajectory, divan::black_box(80.0 / 3.6))
+            .run(&case.trajectory, divan::black_box(speed_kmh / 3.6))
             .unwrap()
     });
 }
 
 /// … and the rest of the point's pipeline on its response: force and x₀ spectra with the
-/// tail and the kinks, R_eq, band levels and overall levels.
-#[divan::bench]
-fn reference_point_spectra(bencher: Bencher) {
+/// tail and the kinks, R_eq, band levels and overall levels (counting the samples of the
+/// revolution, which the transforms take whatever part of it was integrated).
+#[divan::bench(args = [10.0, 80.0])]
+fn reference_point_spectra(bencher: Bencher, speed_kmh: f64) {
     let (case, simulator, bands) = reference_point();
-    let response = simulator.run(&case.trajectory, 80.0 / 3.6).unwrap();
-    bencher.bench(|| {
-        railnoise::study::CaseSpectra::of(&case, 80.0 / 3.6, divan::black_box(&response), &bands)
+    let speed = speed_kmh / 3.6;
+    let response = simulator.run(&case.trajectory, speed).unwrap();
+    let samples = (case.trajectory.circumference() / speed / response.time_step).round() as usize;
+    bencher.counter(ItemsCount::new(samples)).bench(|| {
+        railnoise::study::CaseSpectra::of(&case, speed, divan::black_box(&response), &bands)
             .unwrap()
     });
 }
