@@ -8,7 +8,7 @@ use anyhow::Result;
 use railnoise::cnossos::cases::{run_cases, CaseOutcome, INPUT_COLUMNS, RESULT_COLUMNS};
 
 use crate::output::Outputs;
-use crate::{say, InputError};
+use crate::InputError;
 
 /// Largest case table read [bytes]: a case is about 100 bytes of text and 1.2 kB in memory
 /// once read (its fields and levels are all kept until the table is written), so 50 MB is
@@ -22,16 +22,12 @@ pub fn cnossos(cases: &Path, out: &Path) -> Result<()> {
     let text = read_cases(cases)?;
     let name = cases_name(cases);
     let (outputs, results) = cnossos_outputs(&text, &name)?;
-    let written = outputs.write(out)?;
-    say(format!(
+    let report = format!(
         "CNOSSOS-EU railway emission (2015 coefficients) of {} cases from {}",
         results.len(),
         cases.display()
-    ));
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    );
+    outputs.write_and_report(out, [report])
 }
 
 /// The file of `railnoise cnossos` for a case table's text (named `name` in messages):

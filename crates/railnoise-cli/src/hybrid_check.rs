@@ -31,19 +31,13 @@ pub fn hybrid(scenario: Option<&Path>, grid: bool, out: &Path) -> Result<()> {
         ));
     }
     let (study, outputs) = hybrid_outputs(input.as_ref(), grid, true, true)?;
-    let written = outputs.write(out)?;
-    say(format!(
+    let header = format!(
         "{} against {} (direct integration)",
         study.models.simple_wheel.name(),
         study.models.modal_wheel.name()
-    ));
-    for c in &study.comparisons {
-        say(report(c));
-    }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    );
+    let lines = std::iter::once(header).chain(study.comparisons.iter().map(report));
+    outputs.write_and_report(out, lines)
 }
 
 /// The study of `railnoise hybrid-check` and its files: `hybrid.csv` (`hybrid_grid.csv` with

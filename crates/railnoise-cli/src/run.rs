@@ -11,7 +11,7 @@ use crate::load::{load, located, Loaded};
 use crate::output::Outputs;
 use crate::report::{summary_json, summary_table, time_history_csv};
 use crate::spectra::{equivalent_roughness_csv, force_spectrum_csv};
-use crate::{say, InputError};
+use crate::InputError;
 
 /// Runs the scenario (or the reference case) and writes its outputs to `out`; `history` says
 /// which steps `time_history.csv` keeps (none: the file is not written).
@@ -19,12 +19,7 @@ pub fn run(scenario: Option<&Path>, out: &Path, history: HistoryRows) -> Result<
     let loaded = load(scenario)?;
     let outcomes = run_outcomes(&loaded)?;
     let outputs = run_outputs(&loaded, &outcomes, history, true)?;
-    let written = outputs.write(out)?;
-    say(summary_table(&outcomes).trim_end());
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    outputs.write_and_report(out, [summary_table(&outcomes).trim_end().to_string()])
 }
 
 /// Every case of a loaded scenario at its speed, with spectra.

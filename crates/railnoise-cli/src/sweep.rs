@@ -10,7 +10,6 @@ use railnoise_plot::sweep_plot;
 use crate::grid::parse_grid;
 use crate::load::{load, located, Loaded};
 use crate::output::Outputs;
-use crate::say;
 
 /// Runs the sweep and writes sweep.csv, sweep_bands.csv and sweep.svg to `out`.
 pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Path) -> Result<()> {
@@ -21,12 +20,11 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
         .transpose()?;
     let points = sweep_with_progress(&loaded, &speeds, loads.as_deref(), true)?;
     let outputs = sweep_outputs(&points, true)?;
-    let written = outputs.write(out)?;
-    say(format!("{} cases from {}", points.len(), loaded.source));
+    let mut lines = vec![format!("{} cases from {}", points.len(), loaded.source)];
     let largest =
         |key: fn(&SweepPoint) -> f64| points.iter().max_by(|a, b| key(a).total_cmp(&key(b)));
     if let Some(p) = largest(|p| p.summary.peak_force) {
-        say(format!(
+        lines.push(format!(
             "largest peak force: {:.1} kN ({:.3} W) for {} at {} km/h, W = {} kN",
             p.summary.peak_force / 1e3,
             p.summary.peak_ratio(),
@@ -36,7 +34,7 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
         ));
     }
     if let Some(p) = largest(|p| p.summary.peak_ratio()) {
-        say(format!(
+        lines.push(format!(
             "largest peak ratio: {:.3} W ({:.1} kN) for {} at {} km/h, W = {} kN",
             p.summary.peak_ratio(),
             p.summary.peak_force / 1e3,
@@ -45,10 +43,7 @@ pub fn sweep(scenario: &Path, speeds_kmh: &str, loads_kn: Option<&str>, out: &Pa
             p.load_kn
         ));
     }
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    outputs.write_and_report(out, lines)
 }
 
 /// [`sweep_points`] with a progress bar on standard error if `show`.

@@ -11,7 +11,6 @@ use serde_json::{json, Value};
 
 use crate::load::{located, parse_scenario, ScenarioText};
 use crate::output::Outputs;
-use crate::say;
 use railnoise_plot::chart::{receptance_figure, Figure, ReceptanceCurve, Stroke};
 
 /// Frequencies of the outputs: 10 Hz to 10 kHz, 100 per decade.
@@ -65,12 +64,7 @@ fn track_case(scenario: Option<&ScenarioText>) -> Result<TrackCase> {
 pub fn track(scenario: Option<&Path>, out: &Path) -> Result<()> {
     let input = ScenarioText::read_optional(scenario)?;
     let case = track_case(input.as_ref())?;
-    let written = outputs(&case, true)?.write(out)?;
-    say(report(&case));
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    outputs(&case, true)?.write_and_report(out, [report(&case)])
 }
 
 /// The files of `railnoise track` for a scenario (the Table 1 track for `None`):

@@ -9,7 +9,6 @@ use railnoise::wheel::{ModalWheel, ModeFamily};
 
 use crate::load::{located, parse_scenario, read_named, ScenarioText};
 use crate::output::Outputs;
-use crate::say;
 use crate::wheel_receptance::{modal_wheel_curves, paper_wheels, receptance_csv, receptance_plot};
 use railnoise_plot::chart::{render, Figure, Panel, Series};
 use railnoise_plot::mesh_figure;
@@ -21,18 +20,13 @@ pub(crate) const DEFAULT_RADIUS: f64 = 0.46;
 pub fn wheel_modes(scenario: Option<&Path>, out: &Path) -> Result<()> {
     let input = ScenarioText::read_optional(scenario)?;
     let (source, wheel, outputs) = solved(input.as_ref(), true)?;
-    let written = outputs.write(out)?;
-    say(format!(
+    let header = format!(
         "{source}: {} modes below {} Hz (each n ≥ 1 mode is a pair), wheel mass {:.1} kg",
         wheel.modes.len(),
         wheel.frequency_limit,
         wheel.wheel_mass
-    ));
-    say(mode_table(&wheel));
-    for path in written {
-        say(format!("wrote {}", path.display()));
-    }
-    Ok(())
+    );
+    outputs.write_and_report(out, [header, mode_table(&wheel)])
 }
 
 /// The files of `railnoise wheel-modes` for a scenario (the UIC 920 mm preset for `None`):
