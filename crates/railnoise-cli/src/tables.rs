@@ -11,6 +11,41 @@ pub use crate::load::ScenarioText;
 /// Files by name, in the order the command writes them.
 pub type Files = Vec<(String, Vec<u8>)>;
 
+/// The rows of `time_history.csv` that `run --history NAME` writes ("full", "decimated",
+/// "none").
+///
+/// # Errors
+/// Another name: `history = "…": must be …`, listing the names.
+pub fn history_rows(name: &str) -> Result<HistoryRows, String> {
+    named::<crate::History>("history", name).map(crate::History::rows)
+}
+
+/// The defect input of the noise stage that `--input NAME` chooses ("equivalent-roughness",
+/// "x0").
+///
+/// # Errors
+/// Another name: `input = "…": must be …`, listing the names.
+pub fn defect_input(name: &str) -> Result<DefectInput, String> {
+    named::<crate::NoiseInput>("input", name).map(crate::NoiseInput::library)
+}
+
+/// The value of a command-line choice by its name, as the option reads it.
+fn named<T: clap::ValueEnum>(key: &str, name: &str) -> Result<T, String> {
+    T::from_str(name, false).map_err(|_| {
+        let names: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(T::to_possible_value)
+            .map(|value| format!("{:?}", value.get_name()))
+            .collect();
+        let allowed = match names.split_last() {
+            Some((last, [])) => last.clone(),
+            Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+            None => String::new(),
+        };
+        format!("{key} = {name:?}: must be {allowed}")
+    })
+}
+
 /// `railnoise run`: `summary.json`, `time_history.csv` (unless `history` is none),
 /// `force_spectrum.csv`, `equivalent_roughness.csv`; the reference case for `None`.
 ///
@@ -158,4 +193,24 @@ pub fn cnossos_flat(
 ) -> Result<Files> {
     let (outputs, _) = crate::cnossos_flat::cnossos_flat_outputs(scenario, speeds_kmh, loads_kn)?;
     Ok(outputs.into_files())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn choices_are_read_by_their_option_names() {
+        assert_eq!(history_rows("full"), Ok(HistoryRows::Full));
+        assert_eq!(history_rows("decimated"), Ok(HistoryRows::default()));
+        assert_eq!(defect_input("x0"), Ok(DefectInput::X0));
+        assert_eq!(
+            history_rows("some").unwrap_err(),
+            "history = \"some\": must be \"full\", \"decimated\" or \"none\""
+        );
+        assert_eq!(
+            defect_input("loud").unwrap_err(),
+            "input = \"loud\": must be \"equivalent-roughness\" or \"x0\""
+        );
+    }
 }

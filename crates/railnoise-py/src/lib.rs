@@ -14,7 +14,6 @@ use pyo3::import_exception;
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use railnoise::scenario::{DefectInput, Scenario, REFERENCE_SCENARIO};
-use railnoise::study::{HistoryRows, DEFAULT_HISTORY_ROWS};
 use railnoise_cli::tables::{self, Files, ScenarioText};
 
 // Defined in Python (`railnoise/_errors.py`), with their documentation and attributes.
@@ -24,19 +23,18 @@ import_exception!(railnoise._errors, ComputationError);
 /// A scenario as the Python side passes it: (TOML, source, directory, read from a file).
 type ScenarioArg = Option<(String, String, String, bool)>;
 
-fn scenario_text(scenario: ScenarioArg) -> Option<ScenarioText> {
-    scenario.map(|(text, source, directory, _)| ScenarioText {
+/// A scenario's text for the tables, and the file it was read from (for
+/// [`ScenarioError`]'s `.file`).
+fn scenario_input(
+    (text, source, directory, from_file): (String, String, String, bool),
+) -> (ScenarioText, Option<String>) {
+    let file = from_file.then(|| source.clone());
+    let input = ScenarioText {
         source,
         text,
         directory: PathBuf::from(directory),
-    })
-}
-
-/// The file a scenario was read from, for [`ScenarioError`]'s `.file`.
-fn file_of(scenario: &ScenarioArg) -> Option<String> {
-    scenario
-        .as_ref()
-        .and_then(|(_, source, _, from_file)| from_file.then(|| source.clone()))
+    };
+    (input, file)
 }
 
 /// Runs `work` without the interpreter lock; an error becomes [`ScenarioError`] or
@@ -164,8 +162,8 @@ fn command(
     scenario: ScenarioArg,
     work: impl FnOnce(Option<&ScenarioText>) -> anyhow::Result<Files> + Send,
 ) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario);
+    let (input, file) = scenario.map(scenario_input).unzip();
+    let file = file.flatten();
     let out = compute(py, file.as_deref(), || work(input.as_ref()))?;
     Ok(files(py, out))
 }
@@ -199,9 +197,7 @@ fn check_scenario(
     py: Python<'_>,
     scenario: (String, String, String, bool),
 ) -> PyResult<Vec<String>> {
-    let scenario = Some(scenario);
-    let file = file_of(&scenario);
-    let input = scenario_text(scenario).expect("a scenario");
+    let (input, file) = scenario_input(scenario);
     compute(py, file.as_deref(), || tables::check(&input))
 }
 
@@ -260,18 +256,7 @@ fn run(
     scenario: ScenarioArg,
     history: &str,
 ) -> PyResult<Vec<(String, Py<PyBytes>)>> {
-    let rows = match history {
-        "full" => HistoryRows::Full,
-        "decimated" => HistoryRows::Decimated {
-            max_rows: DEFAULT_HISTORY_ROWS,
-        },
-        "none" => HistoryRows::None,
-        other => {
-            return Err(ScenarioError::new_err(format!(
-                "history = {other:?}: must be \"full\", \"decimated\" or \"none\""
-            )))
-        }
-    };
+    let rows = tables::history_rows(history).map_err(ScenarioError::new_err)?;
     command(py, scenario, |scenario| tables::run(scenario, rows))
 }
 
@@ -338,15 +323,9 @@ fn cnossos_flat(
 
 /// The defect input of the noise stage, as `--input` reads it.
 fn defect_input(input: Option<&str>) -> PyResult<Option<DefectInput>> {
-    match input {
-        None => Ok(None),
-        Some("equivalent-roughness") => Ok(Some(DefectInput::EquivalentRoughness)),
-        Some("x0") => Ok(Some(DefectInput::X0)),
-        Some(other) => Err(ScenarioError::new_err((
-            format!("input = {other:?}: must be \"equivalent-roughness\" or \"x0\""),
-            "input",
-        ))),
-    }
+    input
+        .map(|name| tables::defect_input(name).map_err(|e| ScenarioError::new_err((e, "input"))))
+        .transpose()
 }
 
 /// `railnoise noise` at the speeds of a grid (`--speeds-kmh`'s text; the scenario's speed
