@@ -160,8 +160,10 @@ def _scenario(scenario: ScenarioLike) -> Optional[Scenario]:
     return Scenario.from_toml(scenario)
 
 
-def _arg(scenario: Optional[Scenario]) -> Optional[tuple]:
-    return None if scenario is None else scenario._arg()
+def _arg(scenario: ScenarioLike) -> Optional[tuple]:
+    """A scenario, path or dictionary as the native functions take it (None: their default)."""
+    chosen = _scenario(scenario)
+    return None if chosen is None else chosen._arg()
 
 
 # pandas before 3 parses floats exactly only when asked; from 3 it always does, and warns
@@ -247,7 +249,7 @@ def sweep_tables(
     """Both tables of ``railnoise sweep`` from one run: ``{"sweep.csv": ..., "sweep_bands.csv":
     ...}`` as DataFrames. See :func:`sweep`."""
     loads = None if loads_kn is None else _floats(loads_kn, "loads_kn")
-    files = _native.sweep(_arg(_scenario(scenario)), _floats(speeds_kmh, "speeds_kmh"), loads, progress)
+    files = _native.sweep(_arg(scenario), _floats(speeds_kmh, "speeds_kmh"), loads, progress)
     return _tables(files)
 
 
@@ -290,7 +292,7 @@ class TrackResult:
 def track(scenario: ScenarioLike = None) -> TrackResult:
     """The track's receptance, its rational fit (eq. 7) and decay rates (``railnoise track``);
     the paper's Table 1 track for None."""
-    tables = _tables(_native.track(_arg(_scenario(scenario))))
+    tables = _tables(_native.track(_arg(scenario)))
     return TrackResult(receptance=tables["track_receptance.csv"], fit=tables["track_fit.json"])
 
 
@@ -309,7 +311,7 @@ class WheelModesResult:
 def wheel_modes(scenario: ScenarioLike = None) -> WheelModesResult:
     """The wheel's modes from its axisymmetric finite-element model (``railnoise
     wheel-modes``); the UIC 920 mm freight wheel preset for None."""
-    tables = _tables(_native.wheel_modes(_arg(_scenario(scenario))))
+    tables = _tables(_native.wheel_modes(_arg(scenario)))
     return WheelModesResult(
         modes=tables["modes.csv"],
         modal_data=tables["modes.json"],
@@ -321,7 +323,7 @@ def hybrid_check(scenario: ScenarioLike = None, grid: bool = False, progress: bo
     """The hybrid method against direct integration with the modal wheel (``railnoise
     hybrid-check``, section 5.3): the Fig. 16 case (or the scenario's cases), or with
     ``grid`` the Fig. 17 grid; the columns of ``hybrid.csv`` (``hybrid_grid.csv``)."""
-    files = _native.hybrid_check(_arg(_scenario(scenario)), grid, progress)
+    files = _native.hybrid_check(_arg(scenario), grid, progress)
     return next(iter(_tables(files).values()))
 
 
@@ -365,7 +367,7 @@ def noise(
             paper's method) or ``"x0"``; the scenario's ``[noise] input`` for None.
         progress: a progress bar on standard error.
     """
-    files = _native.noise(_arg(_scenario(scenario)), _grid(speeds_kmh, "speeds_kmh"), input, progress)
+    files = _native.noise(_arg(scenario), _grid(speeds_kmh, "speeds_kmh"), input, progress)
     tables = _tables(files)
     return NoiseResult(
         levels=tables["noise.csv"],
@@ -398,7 +400,7 @@ def noise_sweep(
     ``[noise]`` grid (Fig. 21's 30–200 km/h without one) and load; None for the scenario is
     the built-in Fig. 21 sweep. ``input="x0"`` adds each flat's rows from its x₀ input."""
     files = _native.noise_sweep(
-        _arg(_scenario(scenario)),
+        _arg(scenario),
         _grid(speeds_kmh, "speeds_kmh"),
         _grid(loads_kn, "loads_kn"),
         input,
@@ -426,7 +428,7 @@ def radiation(scenario: ScenarioLike = None, skip_wheel: bool = False) -> Radiat
     """Radiation efficiencies of the rail, the sleeper and the wheel's modes per band
     (``railnoise radiation``); the default track and wheel for None. The wheel's, by
     boundary elements, take longest: ``skip_wheel`` leaves them out."""
-    tables = _tables(_native.radiation(_arg(_scenario(scenario)), skip_wheel))
+    tables = _tables(_native.radiation(_arg(scenario), skip_wheel))
     return RadiationResult(
         rail=tables["rail_radiation.csv"],
         sleeper=tables["sleeper_radiation.csv"],
@@ -446,16 +448,14 @@ def cnossos_cases(cases: Union[pd.DataFrame, str, os.PathLike]) -> pd.DataFrame:
         text, name = cases.to_csv(index=False), "<DataFrame>"
     else:
         text, name = _native.read_cases(os.fspath(cases))
-    files = _native.cnossos_cases(text, name)
-    return pd.read_csv(io.BytesIO(dict(files)["cnossos_cases.csv"]), keep_default_na=False,
-                       na_values=[""], **_EXACT)
+    return _tables(_native.cnossos_cases(text, name))["cnossos_cases.csv"]
 
 
 def wheel_receptance(scenario: ScenarioLike = None) -> pd.DataFrame:
     """The contact-point receptances of the wheel models, like Fig. 8 (``railnoise wheel``):
     the paper's two lumped wheels, the scenario's own chain if it has one, and its modal wheel
     (the UIC 920 mm preset for None); the columns of ``wheel_receptance.csv``."""
-    return _tables(_native.wheel(_arg(_scenario(scenario))))["wheel_receptance.csv"]
+    return _tables(_native.wheel(_arg(scenario)))["wheel_receptance.csv"]
 
 
 @dataclass
@@ -478,7 +478,7 @@ def cnossos_flat(
     flats, at speeds [km/h] and loads [kN] (the scenario's for None); the built-in Fig. 20
     case for no scenario."""
     files = _native.cnossos_flat(
-        _arg(_scenario(scenario)), _grid(speeds_kmh, "speeds_kmh"), _grid(loads_kn, "loads_kn")
+        _arg(scenario), _grid(speeds_kmh, "speeds_kmh"), _grid(loads_kn, "loads_kn")
     )
     tables = _tables(files)
     return CnossosFlatResult(roughness=tables["cnossos_flat_roughness.csv"], levels=tables["cnossos_flat.csv"])
