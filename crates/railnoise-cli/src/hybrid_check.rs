@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::hybrid::{HybridCase, HybridComparison};
 use railnoise::paper;
 use railnoise::study::{hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
@@ -85,15 +84,8 @@ pub fn hybrid_outputs(
         None if grid => (paper::hybrid_models(), paper::fig17_grid()),
         None => (paper::hybrid_models(), vec![paper::fig16_case()]),
     };
-    let bar = if progress {
-        ProgressBar::new(cases.len() as u64)
-    } else {
-        ProgressBar::hidden()
-    };
-    let bar = bar.with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed")
-            .expect("the progress template is valid"),
-    );
+    let template = "{bar:40} {pos}/{len} cases, {elapsed} elapsed";
+    let bar = crate::progress::bar(cases.len(), template, progress);
     let study = located(&source, hybrid_study(models, &cases, &|| bar.inc(1)))?;
     bar.finish_and_clear();
     let mut outputs = Outputs::new(figures);

@@ -25,6 +25,7 @@ mod hybrid_check;
 mod load;
 mod noise;
 mod output;
+mod progress;
 mod radiation;
 mod report;
 mod run;

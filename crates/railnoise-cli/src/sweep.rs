@@ -3,7 +3,6 @@
 use std::path::Path;
 
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::study::{sweep as run_sweep, BandRow, SweepPoint, SweepRow};
 use railnoise_plot::sweep_plot;
 
@@ -57,15 +56,7 @@ pub fn sweep_with_progress(
     show: bool,
 ) -> Result<Vec<SweepPoint>> {
     let total = loaded.cases.len() * loads_kn.map_or(1, <[f64]>::len) * speeds_kmh.len();
-    let bar = if show {
-        ProgressBar::new(total as u64)
-    } else {
-        ProgressBar::hidden()
-    };
-    let bar = bar.with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {elapsed} elapsed, {eta} to go")
-            .expect("the progress template is valid"),
-    );
+    let bar = crate::progress::counting(total, "cases", show);
     let points = sweep_points(loaded, speeds_kmh, loads_kn, &|| bar.inc(1));
     bar.finish_and_clear();
     points

@@ -3,7 +3,6 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
 use railnoise::wheel::{ModalWheel, ModeFamily};
 
@@ -89,11 +88,9 @@ pub(crate) fn solve(
     radius: f64,
     read_file: &dyn Fn(&str) -> Result<String, String>,
 ) -> Result<ModalWheel> {
-    let orders = u64::from(spec.max_order.unwrap_or(10)) + 1;
-    let progress = ProgressBar::new(orders).with_style(
-        ProgressStyle::with_template("{bar:40} order {pos}/{len}, {elapsed} elapsed")
-            .expect("the progress template is valid"),
-    );
+    let orders = spec.max_order.unwrap_or(10) as usize + 1;
+    let template = "{bar:40} order {pos}/{len}, {elapsed} elapsed";
+    let progress = crate::progress::bar(orders, template, true);
     let wheel = spec.modal_wheel(radius, read_file, &mut |_| progress.inc(1));
     progress.finish_and_clear();
     Ok(wheel?)

@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::ModalWheelSpec;
 use railnoise::spectrum::Band;
 use railnoise::study::{
@@ -85,12 +84,8 @@ pub fn table(
             return Ok((table, TableSource::Preset));
         }
     }
-    let progress = ProgressBar::new(bands.len() as u64).with_style(
-        ProgressStyle::with_template(
-            "{bar:40} wheel radiation, band {pos}/{len}, {elapsed} elapsed",
-        )
-        .expect("the progress template is valid"),
-    );
+    let template = "{bar:40} wheel radiation, band {pos}/{len}, {elapsed} elapsed";
+    let progress = crate::progress::bar(bands.len(), template, true);
     let rows = wheel_radiation(wheel, settings, bands, &|| progress.inc(1));
     progress.finish_and_clear();
     let rows = located(source, rows)?;

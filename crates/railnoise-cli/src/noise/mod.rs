@@ -4,7 +4,6 @@
 use std::path::Path;
 
 use anyhow::Result;
-use indicatif::{ProgressBar, ProgressStyle};
 use railnoise::scenario::{DefectInput, Scenario, NOISE_FIG20_SCENARIO};
 use railnoise::study::{
     filter_name, noise_sources, noise_sweep, noise_sweep_steps, radiation_bands, sensitivity,
@@ -74,21 +73,6 @@ fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -
     })
 }
 
-/// A progress bar over `total` steps named `what`, on standard error if `show`.
-fn progress_bar(total: usize, what: &str, show: bool) -> ProgressBar {
-    let bar = if show {
-        ProgressBar::new(total as u64)
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.with_style(
-        ProgressStyle::with_template(&format!(
-            "{{bar:40}} {{pos}}/{{len}} {what}, {{elapsed}} elapsed, {{eta}} to go"
-        ))
-        .expect("the progress template is valid"),
-    )
-}
-
 /// Runs `railnoise noise`: every source at the speeds (default the scenario's) and its load.
 pub fn noise_command(
     scenario: Option<&Path>,
@@ -123,7 +107,7 @@ pub fn noise_outputs(
     let load = located(&prepared.source, prepared.scenario.vehicle())?.static_load_kn;
     let input = input.unwrap_or(prepared.scenario.noise.input.unwrap_or_default());
     let steps = noise_sweep_steps(&prepared.sources, speeds.len(), 1);
-    let progress = progress_bar(steps, "runs and spectra", progress);
+    let progress = crate::progress::counting(steps, "runs and spectra", progress);
     let outcomes = located(
         &prepared.source,
         noise_sweep(

@@ -11,7 +11,7 @@ use railnoise::study::{
 use railnoise_plot::{noise_sweep_plot, SpeedCurve};
 use serde::Serialize;
 
-use super::{csv_table, prepare, progress_bar};
+use super::{csv_table, prepare};
 use crate::grid::parse_grid;
 use crate::load::{located, ScenarioText};
 use crate::output::Outputs;
@@ -94,7 +94,7 @@ pub fn noise_sweep_outputs(
     if with_x0 {
         steps += noise_sweep_steps(&defects, speeds.len(), loads.len());
     }
-    let progress = progress_bar(steps, "runs and spectra", progress);
+    let progress = crate::progress::counting(steps, "runs and spectra", progress);
     let tick = || progress.inc(1);
     let run = |sources: &[NoiseSource], input| {
         located(
