@@ -33,9 +33,8 @@ struct Prepared {
 /// rail and sleeper radiation.
 fn prepare(scenario: Option<&ScenarioText>, default: &str, default_name: &str) -> Result<Prepared> {
     let input = ScenarioText::or_built_in(scenario, default, default_name);
-    let (source, text, directory) = (input.source.clone(), &input.text, &input.directory);
-    let scenario = located(&source, Scenario::from_toml(text))?;
-    crate::load::warn(&located(&source, scenario.check())?);
+    let (source, scenario) = crate::load::parse_scenario(&input)?;
+    let directory = &input.directory;
     let read_file = |name: &str| read_named(directory, "file", name);
     let sources = located(&source, noise_sources(&scenario, &read_file))?;
     let warnings: Vec<String> = sources
