@@ -31,12 +31,14 @@ fn the_tail_gives_the_spectra_and_summary_of_the_whole_revolution() {
     let bands = third_octave_bands();
     let (mut worst_db, mut settled, mut steps_saved) = (0.0f64, 0, 0usize);
     let mut unsettled = Vec::new();
+    let mut integrated = 0usize;
     for case in fig13_cases() {
         let (whole, short) = (simulator(&case, false), simulator(&case, true));
         for speed_kmh in (1..=20).map(|k| 10.0 * f64::from(k)) {
             let speed = speed_kmh / 3.6;
             let a = whole.run(&case.trajectory, speed).unwrap();
             let b = short.run(&case.trajectory, speed).unwrap();
+            integrated += b.steps;
             assert_eq!(a.summary, b.summary, "{} at {speed_kmh} km/h", case.label);
             let Some(tail) = &b.tail else {
                 unsettled.push(format!("{} at {speed_kmh} km/h", case.label));
@@ -60,11 +62,12 @@ fn the_tail_gives_the_spectra_and_summary_of_the_whole_revolution() {
         }
     }
     eprintln!(
-        "{settled} of 80 runs settled; {steps_saved} steps saved; worst band {worst_db:.2e} dB"
+        "{settled} of 80 runs settled; {integrated} steps integrated, {steps_saved} saved; \
+         worst band {worst_db:.2e} dB"
     );
     eprintln!("not settled within the revolution: {unsettled:?}");
-    // The response dies down within about 50 ms of the flat: only at the top speeds, whose
-    // revolution lasts 52–58 ms, may it run on to the end.
+    // The response dies down to the tail within about 40 ms of the flat: only at the top
+    // speeds, whose revolution lasts 52–58 ms, may it run on to the end.
     assert!(
         unsettled
             .iter()
@@ -73,4 +76,46 @@ fn the_tail_gives_the_spectra_and_summary_of_the_whole_revolution() {
     );
     // The issue's tolerance for the band levels of a settled run.
     assert!(worst_db <= 0.01, "{worst_db} dB");
+}
+
+/// The tail's force against the force of the whole revolution integrated step by step, sample
+/// by sample: the root-mean-square error over the tail relative to the deviation from W.
+fn tail_error(case: &Case, speed: f64) -> (f64, f64) {
+    let whole = simulator(case, false).run(&case.trajectory, speed).unwrap();
+    let short = simulator(case, true).run(&case.trajectory, speed).unwrap();
+    let tail = short.tail.expect("a settled tail");
+    let force = &whole.history.expect("a history").contact_force;
+    let (mut error, mut deviation) = (0.0, 0.0);
+    for (k, f) in force.iter().enumerate().skip(tail.start) {
+        error += (tail.force(k) - f).powi(2);
+        deviation += (f - tail.load).powi(2);
+    }
+    let start = (force[tail.start] - tail.load) / tail.load;
+    ((error / deviation).sqrt(), start)
+}
+
+#[test]
+fn the_second_order_tail_follows_the_integrated_force() {
+    let bands = third_octave_bands();
+    let mut worst: f64 = 0.0;
+    for load in [25e3, 100e3] {
+        for flat in paper::fig13_flats() {
+            let case = Case::reference().with_defect(flat).unwrap();
+            let case = resolving(&case.with_load(load).unwrap(), &bands).unwrap();
+            for speed_kmh in [10.0, 80.0, 160.0] {
+                let (error, start) = tail_error(&case, speed_kmh / 3.6);
+                eprintln!(
+                    "{} at {speed_kmh} km/h, {load} N: tail from {start:+.2e} W, \
+                     rms error {error:.2e} of the deviation",
+                    case.label
+                );
+                worst = worst.max(error);
+            }
+        }
+    }
+    // The first-order tail from 10⁻³ W accepted ΔF/(6W) = 1.7e-4 of the deviation; the
+    // second order must do as well from its few percent of W, where the first order would
+    // be off by about 1e-3 (measured 3e-4 to 1.2e-3 on these runs), and a wrong second-order
+    // term would be off by more. Measured: at most about 2e-5.
+    assert!(worst <= 1e-3 / 6.0, "{worst}");
 }

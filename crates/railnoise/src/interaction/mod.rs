@@ -12,6 +12,7 @@ mod coupled;
 mod hermite;
 mod kernel;
 mod monitor;
+mod quadratic;
 mod revolution;
 
 mod history;

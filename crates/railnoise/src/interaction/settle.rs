@@ -14,6 +14,7 @@ use faer::Mat;
 use num_complex::Complex64;
 
 use crate::interaction::kernel::MAX_STATES;
+use crate::interaction::quadratic::QuadraticTail;
 use crate::interaction::tail::{rk4_amplification, SettledTail};
 use crate::interaction::CoupledSystem;
 
@@ -24,9 +25,12 @@ pub const SETTLED_FORCE_FRACTION: f64 = 1e-6;
 pub const LINEAR_TAIL_FRACTION: f64 = 0.05;
 
 /// Largest bound, as a fraction of W, at which a run's force is continued in closed form
-/// ([`SettledTail`]). The Hertz spring's second-order term is ΔF/(6W) of a deviation ΔF, so
-/// at 1e-3 W the tail's force is exact to 1.7e-4 of itself and its part of any band's mean
-/// square to 3.3e-4: 0.0015 dB were the tail a band's whole content.
+/// ([`SettledTail`]) to first order. The Hertz spring's second-order term is ΔF/(6W) of a
+/// deviation ΔF, so at 1e-3 W the tail's force is exact to 1.7e-4 of itself and its part of
+/// any band's mean square to 3.3e-4: 0.0015 dB were the tail a band's whole content. The
+/// tail to second order (`interaction::quadratic`) is held to the same error and starts
+/// earlier, at 3–4.5 % of W for the paper's systems; this fraction is where a system whose
+/// second order has no closed form stops.
 pub const CLOSED_FORM_TAIL_FRACTION: f64 = 1e-3;
 
 /// The modal bound on the future contact-force deviation.
@@ -43,6 +47,8 @@ pub(crate) struct SettleBound {
     rates: Vec<Complex64>,
     /// The static load W [N].
     load: f64,
+    /// The tail's second-order part.
+    quadratic: QuadraticTail,
 }
 
 impl SettleBound {
@@ -76,16 +82,19 @@ impl SettleBound {
             })
             .collect();
         let weight = force.iter().map(|f| f.norm()).collect();
-        let left = (0..len)
+        let left: Vec<Vec<Complex64>> = (0..len)
             .map(|i| (0..len).map(|j| inverse[(i, j)]).collect())
             .collect();
+        let rates: Vec<Complex64> = eigen.S().column_vector().iter().copied().collect();
+        let quadratic = QuadraticTail::new(system, &rates, &force, &left);
         Some(SettleBound {
             equilibrium: equilibrium.to_vec(),
             left,
             force,
             weight,
-            rates: eigen.S().column_vector().iter().copied().collect(),
+            rates,
             load: system.static_load,
+            quadratic,
         })
     }
 
@@ -112,7 +121,10 @@ impl SettleBound {
 
     /// The closed-form rest of a revolution of `samples` steps of `step` [s] from sample
     /// `start` at state y, if from y on the force can change neither `peak` nor `minimum` [N]
-    /// and is linear to [`CLOSED_FORM_TAIL_FRACTION`].
+    /// and the tail is exact to the error the first-order tail accepts at
+    /// [`CLOSED_FORM_TAIL_FRACTION`]: to second order ([`QuadraticTail`]) from its trusted
+    /// fraction of W, to first order from [`CLOSED_FORM_TAIL_FRACTION`] where the second order
+    /// has no closed form.
     pub(crate) fn tail(
         &self,
         y: &[f64],
@@ -122,13 +134,30 @@ impl SettleBound {
         samples: usize,
         step: f64,
     ) -> Option<SettledTail> {
-        if !self.settled_within(y, peak, minimum, CLOSED_FORM_TAIL_FRACTION) {
+        if !self.settled_within(y, peak, minimum, self.quadratic.trusted_fraction()) {
             return None;
         }
-        let modes = (self.amplitudes(y).iter().zip(&self.force).zip(&self.rates))
-            .map(|((eta, force), rate)| (force * eta, rk4_amplification(*rate, step)))
-            .collect();
+        let first = self.first_order_modes(y, step);
+        let modes = match self.quadratic.modes(&first, &self.rates) {
+            Some(modes) => modes,
+            None if self.settled_within(y, peak, minimum, CLOSED_FORM_TAIL_FRACTION) => first,
+            None => return None,
+        };
         Some(SettledTail::new(start, samples, self.load, modes))
+    }
+
+    /// The first-order tail's modes from state y: each mode's force amplitude aᵢ and its RK4
+    /// amplification zᵢ per step of `step` [s].
+    pub(crate) fn first_order_modes(&self, y: &[f64], step: f64) -> Vec<(Complex64, Complex64)> {
+        (self.amplitudes(y).iter().zip(&self.force).zip(&self.rates))
+            .map(|((eta, force), rate)| (force * eta, rk4_amplification(*rate, step)))
+            .collect()
+    }
+
+    /// The second-order part of the tail and the modes' rates λᵢ, for the tests.
+    #[cfg(test)]
+    pub(crate) fn quadratic(&self) -> (&QuadraticTail, &[Complex64]) {
+        (&self.quadratic, &self.rates)
     }
 
     /// The modal amplitudes η = U⁻¹ (y − y_static).
