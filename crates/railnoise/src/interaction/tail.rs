@@ -8,11 +8,13 @@
 //!
 //! f_k = W + Σᵢ aᵢ zᵢ^{k − k_s},  aᵢ = k_H C_δ uᵢ ηᵢ,  zᵢ = R(λᵢ h),
 //!
-//! to the linearisation of the Hertz spring (a relative error of ΔF/(6W) of the deviation ΔF),
-//! and its part of each line of the revolution's discrete Fourier transform is a geometric
-//! sum: Σ_{k=k_s}^{N−1} f_k w^{mk} with w = e^{−2πi/N}. A revolution of 1 s at 10 km/h whose
-//! impact has died down after 0.1 s thus costs the 0.1 s of integration and, per line, one
-//! geometric sum per mode.
+//! to the linearisation of the Hertz spring (a relative error of ΔF/(6W) of the deviation ΔF).
+//! The Hertz spring's quadratic term adds modes of the same form, one per pair of modes, of
+//! ratio zᵢzⱼ ([`crate::interaction::quadratic`]): the tail to second order, which may start
+//! at a few percent of W. Its part of each line of the revolution's discrete Fourier
+//! transform is a geometric sum: Σ_{k=k_s}^{N−1} f_k w^{mk} with w = e^{−2πi/N}. A revolution
+//! of 1 s at 10 km/h whose impact has died down after 0.05 s thus costs the 0.05 s of
+//! integration and, per line, one geometric sum per mode.
 
 use std::f64::consts::TAU;
 
@@ -27,8 +29,9 @@ pub struct SettledTail {
     pub samples: usize,
     /// The static load W [N].
     pub load: f64,
-    /// Each mode's force amplitude aᵢ at the first sample of the tail [N] and its RK4
-    /// amplification zᵢ per step. Modes come in conjugate pairs, so their sum is real.
+    /// Each mode's force amplitude aᵢ at the first sample of the tail [N] and its ratio zᵢ per
+    /// step (the RK4 amplification, or a product of two for the second order). Modes come in
+    /// conjugate pairs, so their sum is real.
     modes: Vec<(Complex64, Complex64)>,
 }
 
@@ -80,7 +83,8 @@ impl SettledTail {
     }
 
     /// Lines first … first + count − 1 by recurrences on the unit phasors: no transcendental
-    /// function per line.
+    /// function per line. The phasors of the block are laid out first, so that the sum over
+    /// the modes runs down plain arrays, lines side by side in the vector registers.
     fn force_dft_from(&self, first: usize, count: usize, decays: &[Complex64]) -> Vec<Complex64> {
         let n = self.samples;
         let len = n - self.start;
@@ -93,6 +97,8 @@ impl SettledTail {
             unit(first * self.start % n),
         );
         let (step, step_len, step_start) = (unit(1), unit(len), unit(self.start));
+        let mut phasors = Phasors::with_capacity(count);
+        let mut starts = Vec::with_capacity(count);
         let mut lines = Vec::with_capacity(count);
         for m in first..first + count {
             let mean = if m.is_multiple_of(n) {
@@ -100,17 +106,79 @@ impl SettledTail {
             } else {
                 (1.0 - w_len) / (1.0 - w)
             };
-            let mut sum = self.load * mean;
-            for ((a, z), z_len) in self.modes.iter().zip(decays) {
-                // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
-                sum += a * (1.0 - z_len * w_len) / (1.0 - z * w);
-            }
-            lines.push(w_start * sum);
+            lines.push(self.load * mean);
+            phasors.push(w, w_len);
+            starts.push(w_start);
             w *= step;
             w_len *= step_len;
             w_start *= step_start;
         }
+        let mut sum = Phasors::zeros(count);
+        for ((a, z), z_len) in self.modes.iter().zip(decays) {
+            // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
+            phasors.add_geometric_sums(*a, *z, *z_len, &mut sum);
+        }
+        for (i, (line, start)) in lines.iter_mut().zip(starts).enumerate() {
+            *line = start * (*line + Complex64::new(sum.re[i], sum.im[i]));
+        }
         lines
+    }
+}
+
+/// The phasors w^m and w^{m·len} of a block of lines, real and imaginary parts apart.
+struct Phasors {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    len_re: Vec<f64>,
+    len_im: Vec<f64>,
+}
+
+impl Phasors {
+    fn with_capacity(count: usize) -> Self {
+        Phasors {
+            re: Vec::with_capacity(count),
+            im: Vec::with_capacity(count),
+            len_re: Vec::with_capacity(count),
+            len_im: Vec::with_capacity(count),
+        }
+    }
+
+    fn zeros(count: usize) -> Self {
+        Phasors {
+            re: vec![0.0; count],
+            im: vec![0.0; count],
+            len_re: Vec::new(),
+            len_im: Vec::new(),
+        }
+    }
+
+    fn push(&mut self, w: Complex64, w_len: Complex64) {
+        self.re.push(w.re);
+        self.im.push(w.im);
+        self.len_re.push(w_len.re);
+        self.len_im.push(w_len.im);
+    }
+
+    /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's `sum` (its `re` and `im`).
+    fn add_geometric_sums(&self, a: Complex64, z: Complex64, z_len: Complex64, sum: &mut Self) {
+        let lines = self.re.len();
+        let (re, im) = (&self.re[..lines], &self.im[..lines]);
+        let (len_re, len_im) = (&self.len_re[..lines], &self.len_im[..lines]);
+        let (sum_re, sum_im) = (&mut sum.re[..lines], &mut sum.im[..lines]);
+        for i in 0..lines {
+            let (num_re, num_im) = (
+                1.0 - (z_len.re * len_re[i] - z_len.im * len_im[i]),
+                -(z_len.re * len_im[i] + z_len.im * len_re[i]),
+            );
+            let (den_re, den_im) = (
+                1.0 - (z.re * re[i] - z.im * im[i]),
+                -(z.re * im[i] + z.im * re[i]),
+            );
+            let (top_re, top_im) = (a.re * num_re - a.im * num_im, a.re * num_im + a.im * num_re);
+            let scale = 1.0 / (den_re * den_re + den_im * den_im);
+            sum_re[i] += (top_re * den_re + top_im * den_im) * scale;
+            sum_im[i] += (top_im * den_re - top_re * den_im) * scale;
+        }
     }
 }
 
