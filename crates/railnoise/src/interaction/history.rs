@@ -1,5 +1,7 @@
 //! The time history of one wheel revolution.
 
+use std::cell::RefCell;
+
 use serde::{Deserialize, Serialize};
 
 use crate::spectrum::SlopeJump;
@@ -59,18 +61,54 @@ impl InputKink {
     }
 }
 
+thread_local! {
+    /// The vectors of histories done with on this thread, for the next run's. A fresh vector
+    /// of 10⁴–10⁵ samples comes from the system as untouched pages, and their first writes
+    /// cost a sweep's point about as much as integrating its settled impact.
+    static SPARE: RefCell<Vec<Vec<f64>>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The vectors of one history: what [`TimeHistory::recycle`] keeps at most.
+const VECTORS: usize = 7;
+
 impl TimeHistory {
     pub(crate) fn with_capacity(samples: usize) -> Self {
+        let vector = || {
+            let spare = SPARE.with(|spare| spare.borrow_mut().pop());
+            let mut vector = spare.unwrap_or_default();
+            vector.clear();
+            vector.reserve(samples);
+            vector
+        };
         TimeHistory {
-            time: Vec::with_capacity(samples),
-            contact_force: Vec::with_capacity(samples),
-            wheel_displacement: Vec::with_capacity(samples),
-            wheel_velocity: Vec::with_capacity(samples),
-            rail_displacement: Vec::with_capacity(samples),
-            trajectory: Vec::with_capacity(samples),
-            gap: Vec::with_capacity(samples),
+            time: vector(),
+            contact_force: vector(),
+            wheel_displacement: vector(),
+            wheel_velocity: vector(),
+            rail_displacement: vector(),
+            trajectory: vector(),
+            gap: vector(),
             kinks: Vec::new(),
         }
+    }
+
+    /// Hands the history's vectors to the next run on this thread (a sweep's points, whose
+    /// histories are dropped once their spectra are taken).
+    pub(crate) fn recycle(self) {
+        let vectors = [
+            self.time,
+            self.contact_force,
+            self.wheel_displacement,
+            self.wheel_velocity,
+            self.rail_displacement,
+            self.trajectory,
+            self.gap,
+        ];
+        SPARE.with(|spare| {
+            let mut spare = spare.borrow_mut();
+            let room = VECTORS.saturating_sub(spare.len());
+            spare.extend(vectors.into_iter().take(room));
+        });
     }
 
     /// Number of samples.

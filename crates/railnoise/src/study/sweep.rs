@@ -92,6 +92,9 @@ fn run_point(
     let speed = speed_kmh / 3.6;
     let response = simulator.run(&case.trajectory, speed)?;
     let spectra = CaseSpectra::of(case, speed, &response, bands)?;
+    if let Some(history) = response.history {
+        history.recycle();
+    }
     Ok(SweepPoint {
         defect: case.label.clone(),
         speed_kmh,
