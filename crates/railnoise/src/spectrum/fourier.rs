@@ -10,6 +10,7 @@ use realfft::{RealFftPlanner, RealToComplex};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::spectrum::chirp;
 use crate::spectrum::kinks::{self, SlopeJump};
 use crate::spectrum::{level_db, Reference};
 use crate::spectrum::{Band, BandLevel};
@@ -54,6 +55,40 @@ fn plan(n: usize) -> Arc<dyn RealToComplex<f64>> {
         }
         plans.push(Arc::clone(&plan));
         plan
+    })
+}
+
+/// Whether the chirp transform of `recorded` samples to `lines` lines costs less than the
+/// real transform of the whole period of N: three complex transforms of L points against a
+/// real one of N (about a complex one of N/2), which also needs a plan of its own for each N
+/// while the chirp's lengths share theirs. Weighed 2 : 1 rather than 3 : 1 for that: the
+/// 80-point Fig. 13 sweep takes 2 % fewer instructions than at 3 : 1, the 240-point one 0.5 %
+/// fewer than at 1.5 : 1 (callgrind, one thread).
+fn prefers_chirp(recorded: usize, lines: usize, n: usize) -> bool {
+    let l = chirp::length(recorded, lines) as f64;
+    let half = 0.5 * n as f64;
+    2.0 * l * l.log2() < half * half.log2()
+}
+
+/// The first `lines` lines of the real transform of a period of N whose first samples are
+/// `recorded` and the rest zero.
+fn whole_period_lines(recorded: &[f64], n: usize, lines: usize) -> Vec<Complex64> {
+    SCRATCH.with(|scratch| {
+        let Scratch {
+            input,
+            output,
+            work,
+        } = &mut *scratch.borrow_mut();
+        input.clear();
+        input.extend_from_slice(recorded);
+        input.resize(n, 0.0);
+        let transform = plan(n);
+        output.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
+        work.resize(transform.get_scratch_len(), Complex64::new(0.0, 0.0));
+        transform
+            .process_with_scratch(input, output, work)
+            .expect("buffers sized for the plan");
+        output[..lines].to_vec()
     })
 }
 
@@ -143,8 +178,8 @@ impl LineSpectrum {
     /// The line spectrum up to `limit` [Hz] of one period of N samples whose first ones are
     /// `recorded` and whose rest is known in closed form: `tail[m]` is the rest's part of line
     /// m of the discrete Fourier transform, Σ_{k ≥ recorded} x_k e^{−2πimk/N} (zero beyond
-    /// the lines given). The signal's slope jumps `kinks` are taken out before the transform
-    /// and their lines put back exactly ([`crate::spectrum::SlopeJump`]).
+    /// the lines given). The signal's slope jumps `kinks` are corrected in the lines, exactly
+    /// ([`crate::spectrum::SlopeJump`]).
     ///
     /// # Errors
     /// As for [`LineSpectrum::from_periodic_record`]; more samples recorded than a period.
@@ -166,30 +201,23 @@ impl LineSpectrum {
             });
         }
         let limit = limit.min(0.5 / time_step);
-        let lines = SCRATCH.with(|scratch| {
-            let Scratch {
-                input,
-                output,
-                work,
-            } = &mut *scratch.borrow_mut();
-            input.clear();
-            input.extend_from_slice(recorded);
-            input.resize(n, 0.0);
-            kinks::subtract(input, period, kinks);
-            let transform = plan(n);
-            output.resize(n / 2 + 1, Complex64::new(0.0, 0.0));
-            work.resize(transform.get_scratch_len(), Complex64::new(0.0, 0.0));
-            transform
-                .process_with_scratch(input, output, work)
-                .expect("buffers sized for the plan");
-            let count = ((limit * period).floor() as usize + 1).min(output.len());
-            kinks::add_lines(&mut output[..count], n, period, kinks);
-            let zero = Complex64::new(0.0, 0.0);
-            let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
-            (0..count)
-                .map(|m| rms_line(output[m] + rest(m), m, n))
-                .collect()
-        });
+        let count = ((limit * period).floor() as usize + 1).min(n / 2 + 1);
+        // Trailing zeros (x₀ after the defect) need no transform.
+        let recorded = &recorded[..recorded
+            .iter()
+            .rposition(|&x| x != 0.0)
+            .map_or(0, |k| k + 1)];
+        let mut transform = if prefers_chirp(recorded.len(), count, n) {
+            chirp::first_lines(recorded, n, count)
+        } else {
+            whole_period_lines(recorded, n, count)
+        };
+        kinks::correct_lines(&mut transform, n, period, kinks);
+        let zero = Complex64::new(0.0, 0.0);
+        let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
+        let lines = (transform.iter().enumerate())
+            .map(|(m, x)| rms_line(x + rest(m), m, n))
+            .collect();
         Ok(LineSpectrum {
             fundamental: 1.0 / period,
             lines,

@@ -1,5 +1,5 @@
-//! Slope jumps of a sampled periodic signal, taken out before its discrete Fourier transform
-//! and put back exactly.
+//! Slope jumps of a sampled periodic signal, corrected in the lines of its discrete Fourier
+//! transform.
 //!
 //! A flat's input x₀ has kinks (its ends, the middle of a new flat), and so has the contact
 //! force there. A kink at a time t* between two samples makes the lines of the signal fall as
@@ -10,9 +10,23 @@
 //! g(t) = α B₂(τ),  τ = frac((t − t*)/T),  B₂(τ) = τ² − τ + 1/6,  α = −J T/2,
 //!
 //! leaves a signal with a continuous slope, whose transform errs by O((ωh)⁴) only; g's own
-//! lines are known exactly, c_m = α e^{−iω_m t*}/(2π²m²) for m ≥ 1 and 0 for the mean, and are
-//! added back. (B₂ is the Bernoulli polynomial of degree 2, whose Fourier series is
-//! Σ_{m≠0} e^{2πimτ}/(2π²m²); its slope 2τ − 1 steps by −2 at τ = 0.)
+//! lines are known exactly, c_m = α e^{−iω_m t*}/(2π²m²) for m ≥ 1 and 0 for the mean. (B₂ is
+//! the Bernoulli polynomial of degree 2, whose Fourier series is Σ_{m≠0} e^{2πimτ}/(2π²m²);
+//! its slope 2τ − 1 steps by −2 at τ = 0.)
+//!
+//! The transform is linear, so the subtraction need not touch the samples: line m of the
+//! corrected transform is X_m + α (N c_m/α − S_m), with S_m the transform of g's samples
+//! b_k = B₂(frac(k/N − φ)), φ = t*/T, in closed form. With k₀ the first sample at or after the
+//! kink and σ = k₀ − φN ∈ [0, 1), the samples over one period from k₀ are one quadratic, so
+//! their second difference is 2/N² but at the two samples whose stencil straddles the kink,
+//! where it is 2/N² + 2(σ − 1)/N at k₀ and 2/N² − 2σ/N at k₀ − 1. A second difference is a
+//! factor −4 sin²(πm/N) on line m, and a constant has no line but the mean, so
+//!
+//! S_m = w^{m k₀} (2/N) [1 − σ (1 − w^{−m})] / (4 sin²(πm/N)),  w = e^{−2πi/N}, m ≠ 0,
+//!
+//! and S₀ = B₂(σ)/N (the multiplication theorem Σ_j B₂(x + j/N) = B₂(Nx)/N). The samples
+//! themselves then go to the transform as they are, and a record that ends early stays zero to
+//! the end of the period.
 
 use std::f64::consts::{PI, TAU};
 
@@ -28,81 +42,61 @@ pub struct SlopeJump {
     pub jump: f64,
 }
 
-/// Subtracts each kink's α B₂ from the N samples of one period T at a step T/N.
-///
-/// Each α B₂(τ) is a quadratic in x = k/N on either side of the kink's phase φ = t*/T
-/// (τ = x − φ + 1 before it, x − φ after; B₂ is continuous across the wrap), so their sum is
-/// one quadratic between consecutive kinks: two multiply-adds a sample, however many kinks.
-pub(crate) fn subtract(samples: &mut [f64], period: f64, kinks: &[SlopeJump]) {
-    let n = samples.len();
-    // (first sample at or after the kink, α, φ), in order of the samples.
-    let mut switches: Vec<(usize, f64, f64)> = kinks
-        .iter()
-        .map(|kink| {
-            let phase = (kink.time / period).rem_euclid(1.0);
-            let first = ((phase * n as f64).ceil() as usize).min(n);
-            (first, -0.5 * kink.jump * period, phase)
-        })
-        .collect();
-    switches.sort_by_key(|switch| switch.0);
-    // Coefficients of Σ α [(x + d)² − (x + d) + 1/6] with d = 1 − φ before a kink, −φ after.
-    let quadratic = |alpha: f64, d: f64| {
-        [
-            alpha,
-            alpha * (2.0 * d - 1.0),
-            alpha * (d * d - d + 1.0 / 6.0),
-        ]
-    };
-    let mut sum = [0.0; 3];
-    for &(_, alpha, phase) in &switches {
-        let q = quadratic(alpha, 1.0 - phase);
-        (0..3).for_each(|i| sum[i] += q[i]);
-    }
-    let inverse_n = 1.0 / n as f64;
-    let mut from = 0;
-    for (index, &(first, alpha, phase)) in switches.iter().enumerate() {
-        subtract_quadratic(&mut samples[from..first], from, inverse_n, sum);
-        let (before, after) = (quadratic(alpha, 1.0 - phase), quadratic(alpha, -phase));
-        (0..3).for_each(|i| sum[i] += after[i] - before[i]);
-        from = first;
-        if index + 1 == switches.len() {
-            subtract_quadratic(&mut samples[from..], from, inverse_n, sum);
-        }
-    }
-}
+/// Lines between two exact re-anchorings of the phasors stepped from line to line.
+const BLOCK: usize = 512;
 
-/// samples[j] −= a x² + b x + c at x = (offset + j)/N.
-fn subtract_quadratic(samples: &mut [f64], offset: usize, inverse_n: f64, [a, b, c]: [f64; 3]) {
-    for (j, sample) in samples.iter_mut().enumerate() {
-        let x = (offset + j) as f64 * inverse_n;
-        *sample -= (a * x + b) * x + c;
-    }
-}
-
-/// Adds back the kinks' lines to lines 1 … of an N-point discrete Fourier transform
-/// X_m = Σ x_k e^{−2πimk/N} of one period T (X_m = N c_m).
-pub(crate) fn add_lines(
+/// Corrects lines 0 … of an N-point discrete Fourier transform X_m = Σ x_k e^{−2πimk/N} of
+/// the samples of one period T for the kinks: adds α (N c_m/α − S_m) of each (module docs),
+/// which is the transform of the samples less each kink's α B₂ plus α B₂'s exact lines.
+pub(crate) fn correct_lines(
     transform: &mut [Complex64],
     samples: usize,
     period: f64,
     kinks: &[SlopeJump],
 ) {
+    let n = samples as f64;
     for kink in kinks {
         let alpha = -0.5 * kink.jump * period;
-        let scale = samples as f64 * alpha / (2.0 * PI * PI);
-        // e^{−iω_m t*} by products of its first power, re-anchored exactly every block.
-        const BLOCK: usize = 512;
-        let step = Complex64::from_polar(1.0, -TAU * kink.time / period);
-        let mut phasor = step;
+        let phase = (kink.time / period).rem_euclid(1.0);
+        let first = ((phase * n).ceil() as usize).min(samples);
+        let sigma = first as f64 - phase * n;
+        let first = first % samples;
+        if let Some(mean) = transform.first_mut() {
+            *mean -= alpha * bernoulli_2(sigma) / n;
+        }
+        let exact = alpha * n / (2.0 * PI * PI);
+        let sampled = alpha * 2.0 / n;
+        // e^{−2πimφ}, e^{−iπm/N} and w^{m k₀}, by products of their first powers.
+        let anchor = |m: usize| {
+            (
+                Complex64::from_polar(1.0, -TAU * m as f64 * phase),
+                Complex64::from_polar(1.0, -PI * m as f64 / n),
+                Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
+            )
+        };
+        let (step_exact, step_half, step_first) = anchor(1);
+        let (mut line_phase, mut half, mut start) = anchor(1);
         for (m, line) in transform.iter_mut().enumerate().skip(1) {
             if m.is_multiple_of(BLOCK) {
-                phasor = Complex64::from_polar(1.0, -TAU * (m as f64) * kink.time / period);
+                (line_phase, half, start) = anchor(m);
             }
-            let m = m as f64;
-            *line += phasor * (scale / (m * m));
-            phasor *= step;
+            // sin(πm/N) = −Im e^{−iπm/N}, exact where 1 − cos(2πm/N) would cancel; w^{−m} is
+            // the square of the half angle's conjugate.
+            let sine = half.im;
+            let back = half.conj() * half.conj();
+            let m_f = m as f64;
+            let closed = start * (1.0 - sigma * (1.0 - back)) * (sampled / (4.0 * sine * sine));
+            *line += line_phase * (exact / (m_f * m_f)) - closed;
+            line_phase *= step_exact;
+            half *= step_half;
+            start *= step_first;
         }
     }
+}
+
+/// B₂(τ) = τ² − τ + 1/6.
+fn bernoulli_2(tau: f64) -> f64 {
+    tau * tau - tau + 1.0 / 6.0
 }
 
 #[cfg(test)]
@@ -110,9 +104,12 @@ mod tests {
     use super::*;
 
     /// The triangle x(t) = 1 − |2t/T − 1| on one period: slope jumps of +4/T at t = 0 (from
-    /// −2/T to +2/T) and −4/T at T/2; its lines are c_m = −2/(π² m²) for odd m, 0 for even.
+    /// −2/T to +2/T) and −4/T at T/2; its mean is 1/2 and its lines are c_m = −2/(π² m²) for
+    /// odd m, 0 for even.
     fn triangle_line(m: usize) -> Complex64 {
-        if m.is_multiple_of(2) {
+        if m == 0 {
+            Complex64::new(0.5, 0.0)
+        } else if m.is_multiple_of(2) {
             Complex64::new(0.0, 0.0)
         } else {
             Complex64::new(-2.0 / (PI * PI * (m * m) as f64), 0.0)
@@ -122,18 +119,14 @@ mod tests {
     #[test]
     fn a_piecewise_linear_signal_has_its_exact_lines() {
         let (period, n) = (1.0, 100);
-        let mut samples: Vec<f64> = (0..n)
-            .map(|k| 1.0 - (2.0 * k as f64 / n as f64 - 1.0).abs())
-            .collect();
         // Shifted by a third of a step, so that neither kink is on a sample.
         let shift = period / (3 * n) as f64;
-        let at = |t: f64| {
-            let x = (t - shift).rem_euclid(period) / period;
-            1.0 - (2.0 * x - 1.0).abs()
-        };
-        for (k, s) in samples.iter_mut().enumerate() {
-            *s = at(k as f64 * period / n as f64);
-        }
+        let samples: Vec<f64> = (0..n)
+            .map(|k| {
+                let x = (k as f64 * period / n as f64 - shift).rem_euclid(period) / period;
+                1.0 - (2.0 * x - 1.0).abs()
+            })
+            .collect();
         let kinks = [
             SlopeJump {
                 time: shift,
@@ -145,60 +138,55 @@ mod tests {
             },
         ];
         let plain = dft(&samples);
-        subtract(&mut samples, period, &kinks);
-        let mut corrected = dft(&samples);
-        add_lines(&mut corrected, n, period, &kinks);
-        for m in [1, 3, 11, 31, 49] {
+        let mut corrected = plain.clone();
+        correct_lines(&mut corrected, n, period, &kinks);
+        for m in [0, 1, 2, 3, 11, 31, 49, 50] {
             let exact =
                 triangle_line(m) * Complex64::from_polar(1.0, -TAU * m as f64 * shift / period);
             let (p, c) = (plain[m] / n as f64, corrected[m] / n as f64);
             // The correction is exact for a piecewise-linear signal, to rounding; the plain
             // transform is off by O((m/N)²).
             assert!((c - exact).norm() < 1e-12, "line {m}: {c} vs {exact}");
-            if m > 10 {
+            if m > 10 && m % 2 == 1 {
                 assert!((p - exact).norm() > 1e-3 * exact.norm(), "line {m}");
             }
         }
     }
 
     #[test]
-    fn the_quadratic_pieces_are_the_bernoulli_functions() {
+    fn the_closed_form_is_the_transform_of_the_sampled_bernoulli_function() {
         let (period, n) = (2.0, 1_000);
-        let kinks = [
-            SlopeJump {
-                time: 0.0,
-                jump: 3.0,
-            },
-            SlopeJump {
-                time: 1.23456,
-                jump: -1.0,
-            },
-            SlopeJump {
-                time: 0.5,
-                jump: 0.25,
-            },
-            SlopeJump {
-                time: 1.999_999,
-                jump: 2.0,
-            },
-        ];
-        let mut samples = vec![0.0; n];
-        subtract(&mut samples, period, &kinks);
-        for (k, sample) in samples.iter().enumerate() {
-            let direct: f64 = kinks
-                .iter()
-                .map(|kink| {
-                    let x = k as f64 / n as f64 - kink.time / period;
-                    let tau = x - x.floor();
-                    -0.5 * kink.jump * period * (tau * tau - tau + 1.0 / 6.0)
+        // On a sample, between two, just before the period's end, and at its start.
+        for time in [0.0, 1.23456, 0.5, 1.999_999, 2.0 - 1e-13] {
+            let kink = SlopeJump { time, jump: 3.0 };
+            let alpha = -0.5 * kink.jump * period;
+            let samples: Vec<f64> = (0..n)
+                .map(|k| {
+                    let x = k as f64 / n as f64 - time / period;
+                    alpha * bernoulli_2(x - x.floor())
                 })
-                .sum();
-            // Terms of order 1 summed in a different order.
-            assert!(
-                (sample + direct).abs() < 1e-13,
-                "sample {k}: {sample} vs {}",
-                -direct
-            );
+                .collect();
+            let sampled = dft(&samples);
+            let mut lines = vec![Complex64::new(0.0, 0.0); n / 2 + 1];
+            correct_lines(&mut lines, n, period, &[kink]);
+            for (m, (line, sample)) in lines.iter().zip(&sampled).enumerate() {
+                let exact = if m == 0 {
+                    Complex64::new(0.0, 0.0)
+                } else {
+                    let m = m as f64;
+                    Complex64::from_polar(
+                        alpha * n as f64 / (2.0 * PI * PI * m * m),
+                        -TAU * m * time / period,
+                    )
+                };
+                // Terms up to αN/(2π²) ≈ 150 and a direct sum of 1000 of them: rounding
+                // of some 1e-16 × 150 × 1000.
+                assert!(
+                    (line - (exact - sample)).norm() < 1e-10,
+                    "kink at {time}, line {m}: {line} vs {}",
+                    exact - sample
+                );
+            }
         }
     }
 

@@ -40,6 +40,7 @@
 mod adaptive;
 mod axis;
 mod bands;
+mod chirp;
 mod fourier;
 mod kinks;
 mod levels;
