@@ -187,7 +187,8 @@ fn rms_size(modes: &[(Complex64, Complex64)]) -> f64 {
 }
 
 /// The pairs but the smallest, left out while the sum of their sizes |b|/(1 − |z|²)^{1/2}
-/// stays within `budget`.
+/// stays within `budget`. A pair and its conjugate have the same size to rounding, and are
+/// kept or left out together, so that the tail stays real.
 fn without_the_smallest(
     mut pairs: Vec<(Complex64, Complex64)>,
     budget: f64,
@@ -195,13 +196,18 @@ fn without_the_smallest(
     let size = |(b, z): &(Complex64, Complex64)| b.norm() / (1.0 - z.norm_sqr()).sqrt();
     pairs.sort_by(|p, q| size(p).total_cmp(&size(q)));
     let mut omitted = 0.0;
-    let kept = pairs
+    let mut kept = pairs
         .iter()
         .position(|pair| {
             omitted += size(pair);
             omitted > budget
         })
         .unwrap_or(pairs.len());
+    // Sizes equal to 1e-9 are one conjugate pair (their terms are summed in other orders).
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.max(b);
+    while kept > 0 && kept < pairs.len() && same(size(&pairs[kept - 1]), size(&pairs[kept])) {
+        kept -= 1;
+    }
     pairs.into_iter().skip(kept)
 }
 
@@ -286,6 +292,25 @@ mod tests {
             "{second} vs {expected} (first order {linear})"
         );
         assert!((second - linear).abs() > 1e-3 * linear.abs() / 6.0);
+    }
+
+    #[test]
+    fn the_pairs_left_out_leave_the_tail_real() {
+        let system = system(LumpedWheel::three_mass(), 25e3);
+        let bound = bound(&system);
+        let (quadratic, rates) = bound.quadratic();
+        for push in (1..=200).map(|i| f64::from(i) * 0.01e-6) {
+            let first = bound.first_order_modes(&pushed(&system, push), 5e-6);
+            let modes = quadratic.modes(&first, rates).unwrap();
+            // Every mode's conjugate is there: the sum is real at every step (to rounding of
+            // terms up to some 1e3 N). Cut by size alone, the pairs of a 0.03 µm push were
+            // split, and the force had 5e-5 N of imaginary part.
+            for k in [0, 1, 7, 100] {
+                let f: Complex64 = modes.iter().map(|(a, z)| a * z.powi(k)).sum();
+                assert!(f.im.abs() < 1e-9, "{push} m, step {k}: {f}");
+            }
+            assert!(modes.len() > first.len(), "{push} m: no pairs kept");
+        }
     }
 
     #[test]
