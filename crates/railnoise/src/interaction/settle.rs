@@ -106,14 +106,16 @@ impl SettleBound {
 
     /// As [`SettleBound::settled`], with the bound also below `linear_fraction` of W.
     fn settled_within(&self, y: &[f64], peak: f64, minimum: f64, linear_fraction: f64) -> bool {
+        self.within(&self.amplitudes(y), peak, minimum, linear_fraction)
+    }
+
+    /// [`SettleBound::settled_within`] of the modal amplitudes η of a state.
+    fn within(&self, amplitudes: &[Complex64], peak: f64, minimum: f64, fraction: f64) -> bool {
         let load = self.load;
         let margin = (0.5 * (peak - load))
             .min(0.5 * (load - minimum))
-            .min(linear_fraction * load);
-        let bound: f64 = self
-            .amplitudes(y)
-            .iter()
-            .zip(&self.weight)
+            .min(fraction * load);
+        let bound: f64 = (amplitudes.iter().zip(&self.weight))
             .map(|(eta, w)| w * eta.norm())
             .sum();
         bound < (SETTLED_FORCE_FRACTION * load).max(margin)
@@ -134,13 +136,19 @@ impl SettleBound {
         samples: usize,
         step: f64,
     ) -> Option<SettledTail> {
-        if !self.settled_within(y, peak, minimum, self.quadratic.trusted_fraction()) {
+        let amplitudes = self.amplitudes(y);
+        if !self.within(
+            &amplitudes,
+            peak,
+            minimum,
+            self.quadratic.trusted_fraction(),
+        ) {
             return None;
         }
-        let first = self.first_order_modes(y, step);
+        let first = self.modes_of(&amplitudes, step);
         let modes = match self.quadratic.modes(&first, &self.rates) {
             Some(modes) => modes,
-            None if self.settled_within(y, peak, minimum, CLOSED_FORM_TAIL_FRACTION) => first,
+            None if self.within(&amplitudes, peak, minimum, CLOSED_FORM_TAIL_FRACTION) => first,
             None => return None,
         };
         Some(SettledTail::new(start, samples, self.load, modes))
@@ -148,8 +156,14 @@ impl SettleBound {
 
     /// The first-order tail's modes from state y: each mode's force amplitude aᵢ and its RK4
     /// amplification zᵢ per step of `step` [s].
+    #[cfg(test)]
     pub(crate) fn first_order_modes(&self, y: &[f64], step: f64) -> Vec<(Complex64, Complex64)> {
-        (self.amplitudes(y).iter().zip(&self.force).zip(&self.rates))
+        self.modes_of(&self.amplitudes(y), step)
+    }
+
+    /// The first-order modes (aᵢ, zᵢ) of the modal amplitudes η of a state.
+    fn modes_of(&self, amplitudes: &[Complex64], step: f64) -> Vec<(Complex64, Complex64)> {
+        (amplitudes.iter().zip(&self.force).zip(&self.rates))
             .map(|((eta, force), rate)| (force * eta, rk4_amplification(*rate, step)))
             .collect()
     }
