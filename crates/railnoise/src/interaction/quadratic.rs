@@ -65,11 +65,6 @@ impl QuadraticTail {
     ) -> Self {
         let load = system.static_load;
         let stiffness = system.contact_stiffness(load);
-        // f = C δ^{3/2}: f'' = k_t/(2δ_s). A linear spring has none, and no third order.
-        let (curvature, trusted_fraction) = match system.contact.hertz() {
-            Some(_) => (stiffness / (4.0 * system.contact_compression(load)), None),
-            None => (0.0, Some(LINEAR_TAIL_FRACTION)),
-        };
         let input = contact_force_column(system);
         let residues: Vec<Complex64> = left
             .iter()
@@ -82,13 +77,19 @@ impl QuadraticTail {
                     .sum::<Complex64>()
             })
             .collect();
-        let trusted_fraction = trusted_fraction.unwrap_or_else(|| {
-            let cross = peak_added_response(&residues, rates);
-            let first_order_error = CLOSED_FORM_TAIL_FRACTION / 6.0;
-            (first_order_error / (1.0 / 54.0 + cross / 18.0))
-                .sqrt()
-                .clamp(CLOSED_FORM_TAIL_FRACTION, LINEAR_TAIL_FRACTION)
-        });
+        // f = C δ^{3/2}: f'' = k_t/(2δ_s). A linear spring has none, and no third order.
+        let (curvature, trusted_fraction) = match system.contact.hertz() {
+            Some(_) => {
+                let cross = peak_added_response(&residues, rates);
+                let first_order_error = CLOSED_FORM_TAIL_FRACTION / 6.0;
+                let fraction = (first_order_error / (1.0 / 54.0 + cross / 18.0)).sqrt();
+                (
+                    stiffness / (4.0 * system.contact_compression(load)),
+                    fraction.clamp(CLOSED_FORM_TAIL_FRACTION, LINEAR_TAIL_FRACTION),
+                )
+            }
+            None => (0.0, LINEAR_TAIL_FRACTION),
+        };
         QuadraticTail {
             curvature,
             stiffness,
@@ -131,8 +132,9 @@ impl QuadraticTail {
                     if gap.norm() <= DEGENERATE_GAP * mode_rate.norm() {
                         return None;
                     }
-                    response += residue / gap;
-                    linear[p].0 -= forcing * residue / gap;
+                    let share = residue / gap;
+                    response += share;
+                    linear[p].0 -= forcing * share;
                 }
                 pairs.push((forcing * response, first[i].1 * first[j].1));
             }
