@@ -113,13 +113,13 @@ impl SettledTail {
             w_len *= step_len;
             w_start *= step_start;
         }
-        let mut sum = Phasors::zeros(count);
+        let (mut sum_re, mut sum_im) = (vec![0.0; count], vec![0.0; count]);
         for ((a, z), z_len) in self.modes.iter().zip(decays) {
             // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
-            phasors.add_geometric_sums(*a, *z, *z_len, &mut sum);
+            phasors.add_geometric_sums(*a, *z, *z_len, (&mut sum_re, &mut sum_im));
         }
         for (i, (line, start)) in lines.iter_mut().zip(starts).enumerate() {
-            *line = start * (*line + Complex64::new(sum.re[i], sum.im[i]));
+            *line = start * (*line + Complex64::new(sum_re[i], sum_im[i]));
         }
         lines
     }
@@ -143,15 +143,6 @@ impl Phasors {
         }
     }
 
-    fn zeros(count: usize) -> Self {
-        Phasors {
-            re: vec![0.0; count],
-            im: vec![0.0; count],
-            len_re: Vec::new(),
-            len_im: Vec::new(),
-        }
-    }
-
     fn push(&mut self, w: Complex64, w_len: Complex64) {
         self.re.push(w.re);
         self.im.push(w.im);
@@ -159,12 +150,19 @@ impl Phasors {
         self.len_im.push(w_len.im);
     }
 
-    /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's `sum` (its `re` and `im`).
-    fn add_geometric_sums(&self, a: Complex64, z: Complex64, z_len: Complex64, sum: &mut Self) {
+    /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's sum (its real and imaginary
+    /// parts).
+    fn add_geometric_sums(
+        &self,
+        a: Complex64,
+        z: Complex64,
+        z_len: Complex64,
+        (sum_re, sum_im): (&mut [f64], &mut [f64]),
+    ) {
         let lines = self.re.len();
         let (re, im) = (&self.re[..lines], &self.im[..lines]);
         let (len_re, len_im) = (&self.len_re[..lines], &self.len_im[..lines]);
-        let (sum_re, sum_im) = (&mut sum.re[..lines], &mut sum.im[..lines]);
+        let (sum_re, sum_im) = (&mut sum_re[..lines], &mut sum_im[..lines]);
         for i in 0..lines {
             let (num_re, num_im) = (
                 1.0 - (z_len.re * len_re[i] - z_len.im * len_im[i]),
