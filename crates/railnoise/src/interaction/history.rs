@@ -68,9 +68,6 @@ thread_local! {
     static SPARE: RefCell<Vec<Vec<f64>>> = const { RefCell::new(Vec::new()) };
 }
 
-/// The vectors of one history: what [`TimeHistory::recycle`] keeps at most.
-const VECTORS: usize = 7;
-
 impl TimeHistory {
     pub(crate) fn with_capacity(samples: usize) -> Self {
         let vector = || {
@@ -106,7 +103,8 @@ impl TimeHistory {
         ];
         SPARE.with(|spare| {
             let mut spare = spare.borrow_mut();
-            let room = VECTORS.saturating_sub(spare.len());
+            // One history's worth at most.
+            let room = vectors.len().saturating_sub(spare.len());
             spare.extend(vectors.into_iter().take(room));
         });
     }
