@@ -78,22 +78,20 @@ pub(crate) fn first_lines(recorded: &[f64], samples: usize, lines: usize) -> Vec
         for j in 1..m {
             filter[l - j] = chirp[j].conj();
         }
+        // The inverse transform is the forward one of the conjugate, conjugated: one plan per
+        // length, whose twiddles (16 bytes a point) are fresh pages the first time.
         let forward = planner.plan_fft_forward(l);
-        let inverse = planner.plan_fft_inverse(l);
-        scratch.resize(
-            forward
-                .get_inplace_scratch_len()
-                .max(inverse.get_inplace_scratch_len()),
-            Complex64::new(0.0, 0.0),
-        );
+        scratch.resize(forward.get_inplace_scratch_len(), Complex64::new(0.0, 0.0));
         forward.process_with_scratch(signal, scratch);
         forward.process_with_scratch(filter, scratch);
         for (s, f) in signal.iter_mut().zip(filter.iter()) {
-            *s *= f;
+            *s = (*s * f).conj();
         }
-        inverse.process_with_scratch(signal, scratch);
+        forward.process_with_scratch(signal, scratch);
         let scale = 1.0 / l as f64;
-        (0..k).map(|j| chirp[j] * signal[j] * scale).collect()
+        (0..k)
+            .map(|j| chirp[j] * signal[j].conj() * scale)
+            .collect()
     })
 }
 
