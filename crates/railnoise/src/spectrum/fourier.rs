@@ -60,14 +60,16 @@ fn plan(n: usize) -> Arc<dyn RealToComplex<f64>> {
 
 /// Whether the chirp transform of `recorded` samples to `lines` lines costs less than the
 /// real transform of the whole period of N: three complex transforms of L points against a
-/// real one of N (about a complex one of N/2), which also needs a plan of its own for each N
-/// while the chirp's lengths share theirs. Weighed 2 : 1 rather than 3 : 1 for that: the
-/// 80-point Fig. 13 sweep takes 2 % fewer instructions than at 3 : 1, the 240-point one 0.5 %
-/// fewer than at 1.5 : 1 (callgrind, one thread).
+/// real one of N (about a complex one of N/2), which also needs a plan of its own for each N,
+/// some N sines and cosines and 16N bytes of fresh pages, while the chirp's lengths share one
+/// plan each. Weighed 1 : 1 for that: against 2 : 1, the 80-point Fig. 13 sweep takes 2.0 %
+/// fewer instructions and 19 % fewer page faults, the 240-point one (whose three loads share
+/// each N's plan) 0.4 % more instructions and 14 % fewer page faults (callgrind and
+/// `perf stat`, one thread).
 fn prefers_chirp(recorded: usize, lines: usize, n: usize) -> bool {
     let l = chirp::length(recorded, lines) as f64;
     let half = 0.5 * n as f64;
-    2.0 * l * l.log2() < half * half.log2()
+    l * l.log2() < half * half.log2()
 }
 
 /// The first `lines` lines of the real transform of a period of N whose first samples are
