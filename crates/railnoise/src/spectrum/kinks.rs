@@ -45,6 +45,11 @@ pub struct SlopeJump {
 /// Lines between two exact re-anchorings of the phasors stepped from line to line.
 const BLOCK: usize = 512;
 
+/// Lines corrected side by side: the phasors of a chunk are its first line's times fixed
+/// powers, so that the chunk's arithmetic runs down plain arrays in the vector registers and
+/// only one product per chunk and phasor is chained from line to line.
+const LANES: usize = 8;
+
 /// Corrects lines 0 … of an N-point discrete Fourier transform X_m = Σ x_k e^{−2πimk/N} of
 /// the samples of one period T for the kinks: adds α (N c_m/α − S_m) of each (module docs),
 /// which is the transform of the samples less each kink's α B₂ plus α B₂'s exact lines.
@@ -64,33 +69,118 @@ pub(crate) fn correct_lines(
         if let Some(mean) = transform.first_mut() {
             *mean -= alpha * bernoulli_2(sigma) / n;
         }
-        let exact = alpha * n / (2.0 * PI * PI);
-        let sampled = alpha * 2.0 / n;
-        // e^{−2πimφ}, e^{−iπm/N} and w^{m k₀}, by products of their first powers.
-        let anchor = |m: usize| {
-            (
-                Complex64::from_polar(1.0, -TAU * m as f64 * phase),
-                Complex64::from_polar(1.0, -PI * m as f64 / n),
-                Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
-            )
+        let kink = Kink {
+            exact: alpha * n / (2.0 * PI * PI),
+            sampled: alpha * 2.0 / n,
+            sigma,
         };
-        let (step_exact, step_half, step_first) = anchor(1);
-        let (mut line_phase, mut half, mut start) = anchor(1);
-        for (m, line) in transform.iter_mut().enumerate().skip(1) {
-            if m.is_multiple_of(BLOCK) {
-                (line_phase, half, start) = anchor(m);
+        // e^{−2πimφ}, e^{−iπm/N} and w^{m k₀} at line m, exactly.
+        let phasors = |m: usize| {
+            [
+                Complex64::from_polar(1.0, -TAU * (m as f64 * phase).fract()),
+                Complex64::from_polar(1.0, -PI * (m % (2 * samples)) as f64 / n),
+                Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
+            ]
+        };
+        let powers = [0, 1, 2].map(|i| Lanes::of(|j| phasors(j)[i]));
+        let stride = phasors(LANES);
+        pulp::Arch::new().dispatch(Lines {
+            transform: &mut *transform,
+            kink: &kink,
+            phasors: &phasors,
+            powers: &powers,
+            stride: &stride,
+        });
+    }
+}
+
+/// The lines of one kink's correction, as an operation compiled for each instruction set.
+struct Lines<'a, F> {
+    transform: &'a mut [Complex64],
+    kink: &'a Kink,
+    phasors: &'a F,
+    powers: &'a [Lanes; 3],
+    stride: &'a [Complex64; 3],
+}
+
+impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) {
+        for (b, block) in self.transform.chunks_mut(BLOCK).enumerate() {
+            let mut base = (self.phasors)(b * BLOCK);
+            for (c, chunk) in block.chunks_mut(LANES).enumerate() {
+                let [line_phase, half, start] = [0, 1, 2].map(|i| self.powers[i].times(base[i]));
+                let first = b * BLOCK + c * LANES;
+                let (re, im) = self.kink.correction(first, &line_phase, &half, &start);
+                let skip = usize::from(first == 0);
+                for (j, line) in chunk.iter_mut().enumerate().skip(skip) {
+                    *line += Complex64::new(re[j], im[j]);
+                }
+                base = std::array::from_fn(|i| base[i] * self.stride[i]);
             }
-            // sin(πm/N) = −Im e^{−iπm/N}, exact where 1 − cos(2πm/N) would cancel; w^{−m} is
-            // the square of the half angle's conjugate.
-            let sine = half.im;
-            let back = half.conj() * half.conj();
-            let m_f = m as f64;
-            let closed = start * (1.0 - sigma * (1.0 - back)) * (sampled / (4.0 * sine * sine));
-            *line += line_phase * (exact / (m_f * m_f)) - closed;
-            line_phase *= step_exact;
-            half *= step_half;
-            start *= step_first;
         }
+    }
+}
+
+/// Unit phasors of [`LANES`] consecutive lines, real and imaginary parts apart.
+struct Lanes {
+    re: [f64; LANES],
+    im: [f64; LANES],
+}
+
+impl Lanes {
+    fn of(phasor: impl Fn(usize) -> Complex64) -> Self {
+        let p: [Complex64; LANES] = std::array::from_fn(phasor);
+        Lanes {
+            re: p.map(|p| p.re),
+            im: p.map(|p| p.im),
+        }
+    }
+
+    /// These phasors times `base`.
+    #[inline(always)]
+    fn times(&self, base: Complex64) -> Lanes {
+        Lanes {
+            re: std::array::from_fn(|j| base.re * self.re[j] - base.im * self.im[j]),
+            im: std::array::from_fn(|j| base.re * self.im[j] + base.im * self.re[j]),
+        }
+    }
+}
+
+/// One kink's factors in the lines: α N/(2π²), 2α/N and σ.
+struct Kink {
+    exact: f64,
+    sampled: f64,
+    sigma: f64,
+}
+
+impl Kink {
+    /// The correction α (N c_m/α − S_m) of lines m₀ … m₀ + [`LANES`] − 1 from their phasors
+    /// e^{−2πimφ}, e^{−iπm/N} and w^{m k₀} (not finite at m = 0, which is the mean's).
+    #[inline(always)]
+    fn correction(
+        &self,
+        first: usize,
+        line_phase: &Lanes,
+        half: &Lanes,
+        start: &Lanes,
+    ) -> ([f64; LANES], [f64; LANES]) {
+        let (mut re, mut im) = ([0.0; LANES], [0.0; LANES]);
+        for j in 0..LANES {
+            // sin(πm/N) = −Im e^{−iπm/N}, exact where 1 − cos(2πm/N) would cancel; w^{−m} is
+            // the square of the half angle's conjugate, and 1 − σ(1 − w^{−m}) = u + iv.
+            let (h_re, sine) = (half.re[j], half.im[j]);
+            let u = 1.0 - self.sigma * (1.0 - (h_re * h_re - sine * sine));
+            let v = self.sigma * (-2.0 * h_re * sine);
+            let q = self.sampled / (4.0 * sine * sine);
+            let m = (first + j) as f64;
+            let e = self.exact / (m * m);
+            re[j] = line_phase.re[j] * e - (start.re[j] * u - start.im[j] * v) * q;
+            im[j] = line_phase.im[j] * e - (start.re[j] * v + start.im[j] * u) * q;
+        }
+        (re, im)
     }
 }
 
