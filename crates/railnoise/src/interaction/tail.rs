@@ -65,15 +65,7 @@ impl SettledTail {
 
     /// [`SettledTail::force_dft`] of the lines 0 … count − 1.
     pub fn force_dft_lines(&self, count: usize) -> Vec<Complex64> {
-        let decays = self.decays();
-        let mut lines = Vec::with_capacity(count);
-        // Each block starts from exact unit phasors and steps through its lines by products,
-        // so that the rounding of the products never accumulates over more than a block.
-        const BLOCK: usize = 512;
-        for first in (0..count).step_by(BLOCK) {
-            lines.extend(self.force_dft_from(first, BLOCK.min(count - first), &decays));
-        }
-        lines
+        pulp::Arch::new().dispatch(TailLines { tail: self, count })
     }
 
     /// Each mode's amplification over the whole tail, zᵢ^{N − k_s}.
@@ -85,6 +77,7 @@ impl SettledTail {
     /// Lines first … first + count − 1 by recurrences on the unit phasors: no transcendental
     /// function per line. The phasors of the block are laid out first, so that the sum over
     /// the modes runs down plain arrays, lines side by side in the vector registers.
+    #[inline(always)]
     fn force_dft_from(&self, first: usize, count: usize, decays: &[Complex64]) -> Vec<Complex64> {
         let n = self.samples;
         let len = n - self.start;
@@ -125,6 +118,31 @@ impl SettledTail {
     }
 }
 
+/// The tail's first lines, as an operation compiled for each instruction set (the sums over
+/// the modes, lines side by side, take the widest registers the processor has).
+struct TailLines<'a> {
+    tail: &'a SettledTail,
+    count: usize,
+}
+
+impl pulp::WithSimd for TailLines<'_> {
+    type Output = Vec<Complex64>;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> Vec<Complex64> {
+        let (tail, count) = (self.tail, self.count);
+        let decays = tail.decays();
+        let mut lines = Vec::with_capacity(count);
+        // Each block starts from exact unit phasors and steps through its lines by products,
+        // so that the rounding of the products never accumulates over more than a block.
+        const BLOCK: usize = 512;
+        for first in (0..count).step_by(BLOCK) {
+            lines.extend(tail.force_dft_from(first, BLOCK.min(count - first), &decays));
+        }
+        lines
+    }
+}
+
 /// The phasors w^m and w^{m·len} of a block of lines, real and imaginary parts apart.
 struct Phasors {
     re: Vec<f64>,
@@ -152,6 +170,7 @@ impl Phasors {
 
     /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's sum (its real and imaginary
     /// parts).
+    #[inline(always)]
     fn add_geometric_sums(
         &self,
         a: Complex64,
