@@ -3,10 +3,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use num_complex::Complex64;
 
 use crate::interaction::{InputKink, LinearInteraction, SettledTail, TimeHistory};
-use crate::spectrum::{level_db, Band, BandLevel, LineSpectrum, Reference, SlopeJump};
+use crate::spectrum::{
+    level_db, Band, BandLevel, LineSpectrum, PeriodRecord, Reference, SlopeJump,
+};
 use crate::units::{require_positive, Unit};
 
 /// The equivalent roughness of a contact-force spectrum [N → m], eq. (10):
@@ -135,8 +136,8 @@ impl ImpactSpectra {
         let period = std::f64::consts::TAU * wheel_radius / speed;
         let limit = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
         let step = history.time_step();
-        let spectrum = |samples: &[f64], rest: &[Complex64], kinks: &[SlopeJump]| {
-            // Without a tail the record must hold the whole revolution.
+        // Without a tail the record must hold the whole revolution.
+        for samples in [&history.contact_force, &history.trajectory] {
             if tail.is_none() && (samples.len() as f64) < (period / step).round() {
                 return Err(crate::Error::RecordTooShort {
                     record_ms: samples.len() as f64 * step * 1e3,
@@ -144,19 +145,27 @@ impl ImpactSpectra {
                     period_ms: period * 1e3,
                 });
             }
-            let full =
-                LineSpectrum::from_record_and_tail(samples, rest, kinks, step, period, limit)?;
-            full.check_bands(bands)?;
-            Ok(full.truncated(limit))
-        };
+        }
         let lines = (limit * period).floor() as usize + 1;
         let rest = tail.map_or_else(Vec::new, |tail| tail.force_dft_lines(lines));
         let force_kinks: Vec<SlopeJump> = history.kinks.iter().map(InputKink::of_force).collect();
-        let force = spectrum(&history.contact_force, &rest, &force_kinks)?;
-        // x₀ is zero over the tail: it starts after the last defect.
         let input_kinks: Vec<SlopeJump> =
             history.kinks.iter().map(InputKink::of_trajectory).collect();
-        let trajectory = spectrum(&history.trajectory, &[], &input_kinks)?;
+        let force = PeriodRecord {
+            recorded: &history.contact_force,
+            tail: &rest,
+            kinks: &force_kinks,
+        };
+        // x₀ is zero over the tail: it starts after the last defect.
+        let trajectory = PeriodRecord {
+            recorded: &history.trajectory,
+            tail: &[],
+            kinks: &input_kinks,
+        };
+        let [force, trajectory] =
+            LineSpectrum::from_records_and_tails([force, trajectory], step, period, limit)?
+                .map(|full| full.check_bands(bands).map(|()| full.truncated(limit)));
+        let (force, trajectory) = (force?, trajectory?);
         let equivalent_roughness = equivalent_roughness(&force, interaction);
         Ok(ImpactSpectra {
             speed,
@@ -204,6 +213,7 @@ mod tests {
     use crate::contact::HertzContact;
     use crate::track::RationalReceptance;
     use crate::wheel::LumpedWheel;
+    use num_complex::Complex64;
 
     #[test]
     fn eq_10_inverts_eq_9() {

@@ -22,15 +22,20 @@ use rustfft::FftPlanner;
 const ANCHOR_EVERY: usize = 64;
 
 thread_local! {
-    /// This thread's planner (it keeps every plan it made) and the transform's buffers.
+    /// This thread's planner (it keeps every plan it made), its last chirp and filter, and the
+    /// transform's buffers.
     static CHIRP: RefCell<(FftPlanner<f64>, Buffers)> = RefCell::new((FftPlanner::new(), Buffers::default()));
 }
 
 #[derive(Default)]
 struct Buffers {
     signal: Vec<Complex64>,
-    filter: Vec<Complex64>,
+    /// W^{j²/2} for the period of `chirp_samples` samples, j = 0 … len − 1.
     chirp: Vec<Complex64>,
+    chirp_samples: usize,
+    /// The transformed filter for (N, lines, L): the force and x₀ of one revolution share it.
+    filter: Vec<Complex64>,
+    filter_key: (usize, usize, usize),
     scratch: Vec<Complex64>,
 }
 
@@ -50,40 +55,55 @@ pub(crate) fn length(recorded: usize, lines: usize) -> usize {
 }
 
 /// Lines 0 … `lines` − 1 of the N-point transform Σ_k x_k e^{−2πimk/N} of a period of
-/// `samples` = N whose first samples are `recorded` and the rest zero.
-pub(crate) fn first_lines(recorded: &[f64], samples: usize, lines: usize) -> Vec<Complex64> {
-    let (m, k) = (recorded.len(), lines);
+/// `samples` = N whose first samples are `recorded` and the rest zero, by transforms of
+/// `length` points (at least [`length`] of the record and lines).
+///
+/// The filter's transform depends on N, the lines and L alone (it holds the conjugate chirp
+/// for every record L can take), so that records transformed alike share it, and the result
+/// is the same to the bit whether it was kept from the call before or not.
+pub(crate) fn first_lines(
+    recorded: &[f64],
+    samples: usize,
+    lines: usize,
+    length: usize,
+) -> Vec<Complex64> {
+    let (m, k, l) = (recorded.len(), lines, length);
     if m == 0 || k == 0 {
         return vec![Complex64::new(0.0, 0.0); k];
     }
-    let l = length(m, k);
+    debug_assert!(l >= m + k - 1, "{l} points for {m} samples and {k} lines");
     CHIRP.with(|cell| {
         let (planner, buffers) = &mut *cell.borrow_mut();
         let Buffers {
             signal,
-            filter,
             chirp,
+            chirp_samples,
+            filter,
+            filter_key,
             scratch,
         } = buffers;
-        fill_chirp(chirp, m.max(k), samples);
-        signal.clear();
-        signal.extend(recorded.iter().zip(chirp.iter()).map(|(x, c)| x * c));
-        signal.resize(l, Complex64::new(0.0, 0.0));
-        // W^{−j²/2} for j = −(M − 1) … K − 1, placed circularly.
-        filter.clear();
-        filter.resize(l, Complex64::new(0.0, 0.0));
-        for j in 0..k {
-            filter[j] = chirp[j].conj();
-        }
-        for j in 1..m {
-            filter[l - j] = chirp[j].conj();
-        }
         // The inverse transform is the forward one of the conjugate, conjugated: one plan per
         // length, whose twiddles (16 bytes a point) are fresh pages the first time.
         let forward = planner.plan_fft_forward(l);
         scratch.resize(forward.get_inplace_scratch_len(), Complex64::new(0.0, 0.0));
+        // Records of up to L − K + 1 samples fit; the filter covers them all.
+        let longest = l + 1 - k;
+        extend_chirp(chirp, chirp_samples, k.max(longest), samples);
+        if *filter_key != (samples, k, l) {
+            // W^{−j²/2} for j = −(L − K) … K − 1, placed circularly.
+            filter.clear();
+            filter.extend(chirp[..k].iter().map(|c| c.conj()));
+            filter.resize(l, Complex64::new(0.0, 0.0));
+            for j in 1..longest {
+                filter[l - j] = chirp[j].conj();
+            }
+            forward.process_with_scratch(filter, scratch);
+            *filter_key = (samples, k, l);
+        }
+        signal.clear();
+        signal.extend(recorded.iter().zip(chirp.iter()).map(|(x, c)| x * c));
+        signal.resize(l, Complex64::new(0.0, 0.0));
         forward.process_with_scratch(signal, scratch);
-        forward.process_with_scratch(filter, scratch);
         for (s, f) in signal.iter_mut().zip(filter.iter()) {
             *s = (*s * f).conj();
         }
@@ -95,16 +115,31 @@ pub(crate) fn first_lines(recorded: &[f64], samples: usize, lines: usize) -> Vec
     })
 }
 
-/// W^{j²/2} = e^{−iπ j²/N} for j = 0 … count − 1: the angle reduced exactly (j² mod 2N in
-/// integers) every [`ANCHOR_EVERY`] values, products of the step e^{−iπ(2j+1)/N} in between.
-fn fill_chirp(chirp: &mut Vec<Complex64>, count: usize, samples: usize) {
+/// Makes `chirp` hold W^{j²/2} = e^{−iπ j²/N} for j = 0 … count − 1 at least, for a period of
+/// `samples` = N: kept values are kept (they are the same whatever the count), new ones
+/// follow from the last exact anchor ([`fill_chirp`]).
+fn extend_chirp(chirp: &mut Vec<Complex64>, of: &mut usize, count: usize, samples: usize) {
+    if *of != samples {
+        chirp.clear();
+        *of = samples;
+    }
+    if chirp.len() < count {
+        let from = chirp.len() / ANCHOR_EVERY * ANCHOR_EVERY;
+        chirp.truncate(from);
+        fill_chirp(chirp, from, count, samples);
+    }
+}
+
+/// Appends W^{j²/2} = e^{−iπ j²/N} for j = `from` … count − 1 (`from` a multiple of
+/// [`ANCHOR_EVERY`]): the angle reduced exactly (j² mod 2N in integers) every
+/// [`ANCHOR_EVERY`] values, products of the step e^{−iπ(2j+1)/N} in between.
+fn fill_chirp(chirp: &mut Vec<Complex64>, from: usize, count: usize, samples: usize) {
     let n = samples as u64;
     // e^{−iπ q/N} for an integer q, reduced modulo 2N before it becomes an angle.
     let exact = |q: u64| Complex64::from_polar(1.0, -PI * (q % (2 * n)) as f64 / n as f64);
     let turn = exact(2);
-    chirp.clear();
     let (mut value, mut step) = (Complex64::new(1.0, 0.0), exact(1));
-    for j in 0..count as u64 {
+    for j in from as u64..count as u64 {
         if (j as usize).is_multiple_of(ANCHOR_EVERY) {
             value = exact(j * j);
             step = exact(2 * j + 1);
@@ -134,12 +169,34 @@ mod tests {
     }
 
     #[test]
+    fn a_shared_filter_gives_the_lines_of_a_fresh_one_to_the_bit() {
+        let (n, k) = (23_520, 900);
+        let record = |len: usize, f: f64| -> Vec<f64> {
+            (0..len).map(|j| (f * j as f64).sin() + 0.1).collect()
+        };
+        let (long, short) = (record(1_300, 0.013), record(700, 0.021));
+        let l = length(1_300, k);
+        // The short record after the long one (the filter kept), and after a call with other
+        // lines (the filter made anew), and the chirp values extended in between.
+        first_lines(&long, n, k, l);
+        let kept = first_lines(&short, n, k, l);
+        first_lines(&short, n, 10, length(700, 10));
+        let fresh = first_lines(&short, n, k, l);
+        assert_eq!(kept, fresh);
+        // At its own, shorter length the record has the same lines to rounding.
+        let own = first_lines(&short, n, k, length(700, k));
+        for (a, b) in own.iter().zip(&kept) {
+            assert!((a - b).norm() < 1e-11, "{a} vs {b}");
+        }
+    }
+
+    #[test]
     fn the_lines_are_those_of_the_zero_padded_period() {
         let n = 23_520;
         let recorded: Vec<f64> = (0..1_300)
             .map(|k| (0.013 * k as f64).sin() * (-1e-3 * k as f64).exp() + 0.3)
             .collect();
-        let lines = first_lines(&recorded, n, 900);
+        let lines = first_lines(&recorded, n, 900, length(1_300, 900));
         for m in [0, 1, 17, 450, 899] {
             let direct: Complex64 = recorded
                 .iter()

@@ -58,18 +58,54 @@ fn plan(n: usize) -> Arc<dyn RealToComplex<f64>> {
     })
 }
 
-/// Whether the chirp transform of `recorded` samples to `lines` lines costs less than the
-/// real transform of the whole period of N: three complex transforms of L points against a
-/// real one of N (about a complex one of N/2), which also needs a plan of its own for each N,
-/// some N sines and cosines and 16N bytes of fresh pages, while the chirp's lengths share one
-/// plan each. Weighed 1 : 1 for that: against 2 : 1, the 80-point Fig. 13 sweep takes 2.0 %
-/// fewer instructions and 19 % fewer page faults, the 240-point one (whose three loads share
-/// each N's plan) 0.4 % more instructions and 14 % fewer page faults (callgrind and
-/// `perf stat`, one thread).
-fn prefers_chirp(recorded: usize, lines: usize, n: usize) -> bool {
-    let l = chirp::length(recorded, lines) as f64;
+/// Whether the chirp transform of L points costs less than the real transform of the whole
+/// period of N: three complex transforms of L points against a real one of N (about a complex
+/// one of N/2), which also needs a plan of its own for each N, some N sines and cosines and
+/// 16N bytes of fresh pages, while the chirp's lengths share one plan each. Weighed 1 : 1 for
+/// that: against 2 : 1, the 80-point Fig. 13 sweep takes 2.0 % fewer instructions and 19 %
+/// fewer page faults, the 240-point one (whose three loads share each N's plan) 0.4 % more
+/// instructions and 14 % fewer page faults (callgrind and `perf stat`, one thread).
+fn prefers_chirp(length: usize, n: usize) -> bool {
     let half = 0.5 * n as f64;
-    l * l.log2() < half * half.log2()
+    transform_cost(length) < half * half.log2()
+}
+
+/// The cost of a complex transform of L points, L log₂ L.
+fn transform_cost(length: usize) -> f64 {
+    let l = length as f64;
+    l * l.log2()
+}
+
+/// How each of a group of records of one period of N (their lengths) goes to `lines` lines:
+/// `Some(L)` by the chirp transform of L points, `None` by the real transform of the period.
+/// Records that go by the chirp share one length, and so the transform of its filter, where
+/// the 2 transforms each and the one shared cost less than their 3 each at their own lengths
+/// (the force and x₀ of a revolution at low speed, whose records are alike in length).
+fn transform_lengths(records: &[usize], lines: usize, n: usize) -> Vec<Option<usize>> {
+    let mut lengths: Vec<Option<usize>> = records
+        .iter()
+        .map(|&m| Some(chirp::length(m, lines)).filter(|&l| prefers_chirp(l, n)))
+        .collect();
+    let chirped: Vec<usize> = (records.iter().zip(&lengths))
+        .filter(|(&m, l)| m > 0 && l.is_some())
+        .map(|(&m, _)| m)
+        .collect();
+    if let Some(&longest) = chirped.iter().max() {
+        let shared = chirp::length(longest, lines);
+        let apart: f64 = chirped
+            .iter()
+            .map(|&m| 3.0 * transform_cost(chirp::length(m, lines)))
+            .sum();
+        let together = (2 * chirped.len() + 1) as f64 * transform_cost(shared);
+        if together < apart {
+            for (l, &m) in lengths.iter_mut().zip(records) {
+                if m > 0 && l.is_some() {
+                    *l = Some(shared);
+                }
+            }
+        }
+    }
+    lengths
 }
 
 /// The first `lines` lines of the real transform of a period of N whose first samples are
@@ -136,6 +172,17 @@ fn rms_line(x: Complex64, m: usize, n: usize) -> Complex64 {
     x * (weight / n as f64)
 }
 
+/// One signal over a period of N samples, as [`LineSpectrum::from_record_and_tail`] takes it.
+#[derive(Debug, Clone, Copy)]
+pub struct PeriodRecord<'a> {
+    /// The first samples, recorded.
+    pub recorded: &'a [f64],
+    /// The rest's part of the first lines of the discrete Fourier transform.
+    pub tail: &'a [Complex64],
+    /// The signal's slope jumps.
+    pub kinks: &'a [SlopeJump],
+}
+
 /// The lines of a periodic signal: complex rms amplitudes at the harmonics of 1/T.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LineSpectrum {
@@ -193,38 +240,68 @@ impl LineSpectrum {
         period: f64,
         limit: f64,
     ) -> Result<Self> {
+        let record = PeriodRecord {
+            recorded,
+            tail,
+            kinks,
+        };
+        let [spectrum] = Self::from_records_and_tails([record], time_step, period, limit)?;
+        Ok(spectrum)
+    }
+
+    /// As [`LineSpectrum::from_record_and_tail`], for several signals sampled over the same
+    /// period (the contact force and x₀ of a revolution), which share what their transforms
+    /// have in common.
+    ///
+    /// # Errors
+    /// As for [`LineSpectrum::from_record_and_tail`].
+    pub fn from_records_and_tails<const S: usize>(
+        records: [PeriodRecord; S],
+        time_step: f64,
+        period: f64,
+        limit: f64,
+    ) -> Result<[Self; S]> {
         let n = whole_steps(time_step, period)?;
-        if recorded.len() > n {
+        if let Some(long) = records.iter().find(|r| r.recorded.len() > n) {
             return Err(Error::Inconsistent {
                 message: format!(
                     "{} samples recorded of a period of {n}: more than one period",
-                    recorded.len()
+                    long.recorded.len()
                 ),
             });
         }
         let limit = limit.min(0.5 / time_step);
         let count = ((limit * period).floor() as usize + 1).min(n / 2 + 1);
         // Trailing zeros (x₀ after the defect) need no transform.
-        let recorded = &recorded[..recorded
-            .iter()
-            .rposition(|&x| x != 0.0)
-            .map_or(0, |k| k + 1)];
-        let mut transform = if prefers_chirp(recorded.len(), count, n) {
-            chirp::first_lines(recorded, n, count)
-        } else {
-            whole_period_lines(recorded, n, count)
-        };
-        kinks::correct_lines(&mut transform, n, period, kinks);
+        let trimmed = records.map(|r| {
+            let end = r
+                .recorded
+                .iter()
+                .rposition(|&x| x != 0.0)
+                .map_or(0, |k| k + 1);
+            &r.recorded[..end]
+        });
+        let lengths = transform_lengths(&trimmed.map(<[f64]>::len), count, n);
         let zero = Complex64::new(0.0, 0.0);
-        let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
-        let lines = (transform.iter().enumerate())
-            .map(|(m, x)| rms_line(x + rest(m), m, n))
-            .collect();
-        Ok(LineSpectrum {
-            fundamental: 1.0 / period,
-            lines,
-            upper_limit: limit,
-        })
+        let spectra = std::array::from_fn(|i| {
+            let recorded = trimmed[i];
+            let mut transform = match lengths[i] {
+                Some(l) => chirp::first_lines(recorded, n, count, l),
+                None => whole_period_lines(recorded, n, count),
+            };
+            kinks::correct_lines(&mut transform, n, period, records[i].kinks);
+            let tail = records[i].tail;
+            let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
+            let lines = (transform.iter().enumerate())
+                .map(|(m, x)| rms_line(x + rest(m), m, n))
+                .collect();
+            LineSpectrum {
+                fundamental: 1.0 / period,
+                lines,
+                upper_limit: limit,
+            }
+        });
+        Ok(spectra)
     }
 
     /// Frequency of line m [Hz].

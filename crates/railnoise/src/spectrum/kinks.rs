@@ -111,14 +111,21 @@ impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
         for (b, block) in self.transform.chunks_mut(BLOCK).enumerate() {
             let mut base = (self.phasors)(b * BLOCK);
             for (c, chunk) in block.chunks_mut(LANES).enumerate() {
-                let [line_phase, half, start] = [0, 1, 2].map(|i| self.powers[i].times(base[i]));
+                let [line_phase, half, start] = &self.powers;
+                let (line_phase, half, start) = (
+                    line_phase.times(base[0]),
+                    half.times(base[1]),
+                    start.times(base[2]),
+                );
                 let first = b * BLOCK + c * LANES;
                 let (re, im) = self.kink.correction(first, &line_phase, &half, &start);
                 let skip = usize::from(first == 0);
                 for (j, line) in chunk.iter_mut().enumerate().skip(skip) {
                     *line += Complex64::new(re[j], im[j]);
                 }
-                base = std::array::from_fn(|i| base[i] * self.stride[i]);
+                for (phasor, step) in base.iter_mut().zip(self.stride) {
+                    *phasor *= step;
+                }
             }
         }
     }
@@ -142,10 +149,17 @@ impl Lanes {
     /// These phasors times `base`.
     #[inline(always)]
     fn times(&self, base: Complex64) -> Lanes {
-        Lanes {
-            re: std::array::from_fn(|j| base.re * self.re[j] - base.im * self.im[j]),
-            im: std::array::from_fn(|j| base.re * self.im[j] + base.im * self.re[j]),
+        // Plain loops: closures (as in `array::from_fn`) may be left out of line, and then
+        // are not compiled for the dispatched instruction set.
+        let mut product = Lanes {
+            re: [0.0; LANES],
+            im: [0.0; LANES],
+        };
+        for j in 0..LANES {
+            product.re[j] = base.re * self.re[j] - base.im * self.im[j];
+            product.im[j] = base.re * self.im[j] + base.im * self.re[j];
         }
+        product
     }
 }
 

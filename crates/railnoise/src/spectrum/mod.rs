@@ -50,7 +50,7 @@ mod weighting;
 pub use adaptive::{band_mean, band_means, Peak};
 pub use axis::log_spaced;
 pub use bands::{bands_between, third_octave_bands, Band, BandLevel, OCTAVE_RATIO};
-pub use fourier::LineSpectrum;
+pub use fourier::{LineSpectrum, PeriodRecord};
 pub use kinks::SlopeJump;
 pub use levels::{level_db, Reference};
 pub(crate) use table::{commented_csv, compiled_column};
