@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use anyhow::Result;
-use railnoise::study::{sweep as run_sweep, BandRow, SweepPoint, SweepRow};
+use railnoise::study::{sweep_levels as run_sweep, BandRow, SweepPoint, SweepRow};
 use railnoise_plot::sweep_plot;
 
 use crate::grid::parse_grid;

@@ -176,6 +176,18 @@ impl ImpactSpectra {
         })
     }
 
+    /// Frees the lines of the three spectra, keeping their fundamentals and limits: what a
+    /// sweep that keeps only levels holds of them.
+    pub(crate) fn drop_lines(&mut self) {
+        for spectrum in [
+            &mut self.force,
+            &mut self.trajectory,
+            &mut self.equivalent_roughness,
+        ] {
+            spectrum.lines = Vec::new();
+        }
+    }
+
     /// The one-third-octave levels of the three spectra in each band.
     pub fn band_levels(&self) -> Vec<RoughnessBand> {
         let levels = |spectrum: &LineSpectrum| {

@@ -5,7 +5,8 @@
 //! * [`run_case`] runs one case and returns a [`CaseOutcome`]; [`CaseSummary`] is what
 //!   `summary.json` holds.
 //! * [`sweep`] runs cases over speeds × loads (in parallel with the default `parallel`
-//!   feature), reporting progress through a callback; [`SweepRow`] is a row of `sweep.csv`.
+//!   feature), reporting progress through a callback; [`SweepRow`] is a row of `sweep.csv`;
+//!   [`sweep_levels`] keeps of each point only its levels, for sweeps of many points.
 //! * [`HistoryRows`] chooses which steps of a time history an output keeps.
 //! * [`hybrid_study`] runs the hybrid check of section 5.3 on a scenario's models or the paper's.
 //! * [`rail_radiation`] and [`sleeper_radiation`] tabulate the radiation efficiencies of the
@@ -63,7 +64,7 @@ pub use outcome::{
 pub use radiation::{radiation_bands, rail_radiation, sleeper_radiation};
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};
-pub use sweep::{sweep, SweepPoint};
+pub use sweep::{sweep, sweep_levels, SweepPoint};
 pub use wheel_radiation::{wheel_meridian, wheel_radiation};
 
 /// `f` over `items`, in order: in parallel with the `parallel` feature, else one by one.

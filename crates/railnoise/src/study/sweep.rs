@@ -47,6 +47,42 @@ pub fn sweep(
     bands: &[Band],
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepPoint>> {
+    sweep_keeping(cases, speeds_kmh, loads_kn, bands, Kept::Lines, progress)
+}
+
+/// As [`sweep`], keeping of each point's spectra only the band and overall levels: the
+/// line spectra in [`CaseSpectra::spectra`] are left without lines (their fundamentals and
+/// limits kept). A point's lines (K = f_u T of them, 11 700 at 10 km/h, for each of force,
+/// x₀ and R_eq) are then freed as soon as its levels are taken, instead of some 0.5 MB a
+/// point at low speed held to the end of the sweep.
+///
+/// # Errors
+/// As for [`sweep`].
+pub fn sweep_levels(
+    cases: &[Case],
+    speeds_kmh: &[f64],
+    loads_kn: &[f64],
+    bands: &[Band],
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>> {
+    sweep_keeping(cases, speeds_kmh, loads_kn, bands, Kept::Levels, progress)
+}
+
+/// What a sweep keeps of each point's spectra.
+#[derive(Clone, Copy)]
+enum Kept {
+    Lines,
+    Levels,
+}
+
+fn sweep_keeping(
+    cases: &[Case],
+    speeds_kmh: &[f64],
+    loads_kn: &[f64],
+    bands: &[Band],
+    kept: Kept,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>> {
     let mut prepared = Vec::with_capacity(cases.len() * loads_kn.len());
     for case in cases {
         let case = &resolving(case, bands)?;
@@ -74,7 +110,7 @@ pub fn sweep(
         })
         .collect();
     let one = |&(case, simulator, load_kn, speed_kmh): &(&Case, &Simulator, f64, f64)| {
-        let point = run_point(case, simulator, load_kn, speed_kmh, bands);
+        let point = run_point(case, simulator, load_kn, speed_kmh, bands, kept);
         progress();
         point
     };
@@ -87,11 +123,15 @@ fn run_point(
     load_kn: f64,
     speed_kmh: f64,
     bands: &[Band],
+    kept: Kept,
 ) -> Result<SweepPoint> {
     // Divided, not multiplied by 1/3.6: the speeds of a sweep and of `run` agree to the bit.
     let speed = speed_kmh / 3.6;
     let response = simulator.run(&case.trajectory, speed)?;
-    let spectra = CaseSpectra::of(case, speed, &response, bands)?;
+    let mut spectra = CaseSpectra::of(case, speed, &response, bands)?;
+    if let Kept::Levels = kept {
+        spectra.spectra.drop_lines();
+    }
     if let Some(history) = response.history {
         history.recycle();
     }
@@ -104,4 +144,37 @@ fn run_point(
         revolutions: response.revolutions,
         spectra,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper;
+    use crate::spectrum::third_octave_bands;
+
+    #[test]
+    fn a_sweep_of_levels_has_the_levels_of_a_whole_sweep_and_no_lines() {
+        let bands = third_octave_bands();
+        let case = Case::reference()
+            .with_defect(paper::fig13_flats()[0].clone())
+            .unwrap();
+        let (speeds, loads) = ([30.0, 120.0], [50.0]);
+        let whole = sweep(&[case.clone()], &speeds, &loads, &bands, &|| {}).unwrap();
+        let levels = sweep_levels(&[case], &speeds, &loads, &bands, &|| {}).unwrap();
+        for (w, l) in whole.iter().zip(&levels) {
+            assert_eq!(w.summary, l.summary);
+            assert_eq!(w.spectra.bands, l.spectra.bands);
+            assert_eq!(w.spectra.overall, l.spectra.overall);
+            let (kept, dropped) = (&w.spectra.spectra, &l.spectra.spectra);
+            assert!(kept.equivalent_roughness.lines.len() > 100);
+            for spectrum in [
+                &dropped.force,
+                &dropped.trajectory,
+                &dropped.equivalent_roughness,
+            ] {
+                assert!(spectrum.lines.is_empty());
+            }
+            assert_eq!(kept.force.fundamental, dropped.force.fundamental);
+        }
+    }
 }

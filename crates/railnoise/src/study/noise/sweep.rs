@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::noise::{BandPower, BandResponse, SoundPowerLevels};
 use crate::scenario::{Case, DefectInput, RollingRoughness, Scenario};
 use crate::spectrum::{level_db, Band, Reference};
-use crate::study::{sweep, SweepPoint};
+use crate::study::{sweep_levels, SweepPoint};
 use crate::units::{KMH, KN};
 
 /// A source of noise: a rolling roughness, or a defect run in the time domain.
@@ -163,7 +163,7 @@ pub fn noise_sweep(
             NoiseSource::Roughness(_) => None,
         })
         .collect();
-    let runs = sweep(&cases, speeds_kmh, loads_kn, &setup.bands, progress)?;
+    let runs = sweep_levels(&cases, speeds_kmh, loads_kn, &setup.bands, progress)?;
     let mut runs = runs.into_iter();
     let mut points = Vec::new();
     for source in sources {
