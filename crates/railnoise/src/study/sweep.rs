@@ -159,7 +159,7 @@ mod tests {
             .with_defect(paper::fig13_flats()[0].clone())
             .unwrap();
         let (speeds, loads) = ([30.0, 120.0], [50.0]);
-        let whole = sweep(&[case.clone()], &speeds, &loads, &bands, &|| {}).unwrap();
+        let whole = sweep(std::slice::from_ref(&case), &speeds, &loads, &bands, &|| {}).unwrap();
         let levels = sweep_levels(&[case], &speeds, &loads, &bands, &|| {}).unwrap();
         for (w, l) in whole.iter().zip(&levels) {
             assert_eq!(w.summary, l.summary);
