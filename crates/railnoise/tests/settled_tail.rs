@@ -84,6 +84,11 @@ fn tail_error(case: &Case, speed: f64) -> (f64, f64) {
     let whole = simulator(case, false).run(&case.trajectory, speed).unwrap();
     let short = simulator(case, true).run(&case.trajectory, speed).unwrap();
     let tail = short.tail.expect("a settled tail");
+    // What the spectra need, and nothing else, up to where the tail takes over.
+    let recorded = short.history.expect("a history");
+    assert_eq!(recorded.contact_force.len(), tail.start);
+    assert_eq!(recorded.trajectory.len(), tail.start);
+    assert!(recorded.gap.is_empty() && recorded.wheel_velocity.is_empty());
     let force = &whole.history.expect("a history").contact_force;
     let (mut error, mut deviation) = (0.0, 0.0);
     for (k, f) in force.iter().enumerate().skip(tail.start) {

@@ -260,7 +260,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             }
         }
         if let Some(history) = state.history.as_mut() {
-            record_sample(history, t, &contact, state.input.0);
+            record_sample(history, t, &contact, state.input.0, !state.closed_form);
         }
         if let Some(range) = state.range.as_mut() {
             self.widen(range, &state.y);
@@ -415,14 +415,24 @@ fn diverged(time: f64) -> Error {
     }
 }
 
-fn record_sample(history: &mut TimeHistory, time: f64, contact: &ContactState, x0: f64) {
+/// Records step k's sample: time, force and x₀, and with `responses` the wheel's and rail's
+/// motion and the gap (a run with a closed-form tail is for spectra, which need none of them).
+fn record_sample(
+    history: &mut TimeHistory,
+    time: f64,
+    contact: &ContactState,
+    x0: f64,
+    responses: bool,
+) {
     history.time.push(time);
     history.contact_force.push(contact.force);
-    history.wheel_displacement.push(contact.wheel_displacement);
-    history.wheel_velocity.push(contact.wheel_velocity);
-    history.rail_displacement.push(contact.rail_displacement);
     history.trajectory.push(x0);
-    history.gap.push(-contact.compression);
+    if responses {
+        history.wheel_displacement.push(contact.wheel_displacement);
+        history.wheel_velocity.push(contact.wheel_velocity);
+        history.rail_displacement.push(contact.rail_displacement);
+        history.gap.push(-contact.compression);
+    }
 }
 
 /// Revolutions a run integrates at most: a count is at least one, and periodicity compares

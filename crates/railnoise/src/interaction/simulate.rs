@@ -56,7 +56,8 @@ pub struct SimulationOptions {
     /// With a history and for a single revolution, stop once the response has died down to
     /// a linear free decay after the last defect, and give the rest of the revolution's
     /// contact force in closed form ([`ImpactResponse::tail`]): the history then ends where
-    /// the tail starts. For the spectra of a sweep, which need no more than the force and x₀.
+    /// the tail starts. For the spectra of a sweep, which need no more than the force and x₀:
+    /// the history holds its time, contact force and x₀, and its other columns are empty.
     #[serde(default)]
     pub closed_form_tail: bool,
     /// Largest automatic step [s]: the spectra of a history resolve frequencies up to half
