@@ -5,6 +5,7 @@ use std::path::Path;
 use anyhow::Result;
 use railnoise::study::{sweep_levels as run_sweep, BandRow, SweepPoint, SweepRow};
 use railnoise_plot::sweep_plot;
+use rayon::prelude::*;
 
 use crate::grid::parse_grid;
 use crate::load::{load, located, Loaded};
@@ -89,10 +90,17 @@ pub fn sweep_points(
 /// # Errors
 /// A table or plot that cannot be built.
 pub fn sweep_outputs(points: &[SweepPoint], figures: bool) -> Result<Outputs> {
+    // The tables and the plot do not depend on one another: built side by side.
+    let ((table, bands), figure) = rayon::join(
+        || rayon::join(|| sweep_csv(points), || sweep_bands_csv(points)),
+        || figures.then(|| sweep_plot(points)).transpose(),
+    );
     let mut outputs = Outputs::new(figures);
-    outputs.add("sweep.csv", sweep_csv(points)?);
-    outputs.add("sweep_bands.csv", sweep_bands_csv(points)?);
-    outputs.add_figure_with("sweep", || sweep_plot(points))?;
+    outputs.add("sweep.csv", table?);
+    outputs.add("sweep_bands.csv", bands?);
+    if let Some(figure) = figure? {
+        outputs.add_figure("sweep", figure);
+    }
     Ok(outputs)
 }
 
@@ -106,11 +114,24 @@ fn sweep_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
 }
 
 /// `sweep_bands.csv`: the one-third-octave levels of every case, one row per case and band.
+/// Most of a sweep's text (31 rows a point): the points' rows are formatted in parallel, in
+/// chunks whose texts are joined in order.
 fn sweep_bands_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["defect", "speed_kmh", "load_kn"];
     header.extend(BandRow::COLUMNS);
     writer.write_record(&header)?;
+    let mut text = writer.into_inner()?;
+    let chunks: Vec<Result<Vec<u8>>> = points.par_chunks(16).map(band_rows).collect();
+    for chunk in chunks {
+        text.extend(chunk?);
+    }
+    Ok(text)
+}
+
+/// The rows of `sweep_bands.csv` of some points.
+fn band_rows(points: &[SweepPoint]) -> Result<Vec<u8>> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
     for point in points {
         for band in &point.spectra.bands {
             let mut cells = vec![
