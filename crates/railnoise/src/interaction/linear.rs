@@ -18,10 +18,11 @@ use num_complex::Complex64;
 use crate::contact::{ContactLaw, HertzContact};
 use crate::error::Result;
 use crate::interaction::CoupledSystem;
+use crate::spectrum::lanes::{Lanes, LANES};
 use crate::spectrum::LineSpectrum;
-use crate::track::TrackReceptance;
+use crate::track::{RationalReceptance, TrackReceptance};
 use crate::units::{require_positive, Unit};
-use crate::wheel::WheelModel;
+use crate::wheel::{LumpedWheel, WheelModel};
 
 /// Wheel, linearised contact spring and track of eq. (9).
 #[derive(Debug, Clone, PartialEq)]
@@ -126,6 +127,27 @@ impl LinearInteraction {
         }
     }
 
+    /// α^W + α^C + α^R at the lines m f₁ (m = 0 … count − 1) of a spectrum of fundamental
+    /// f₁ [Hz], each [`Receptances::sum`] to the bit: [`LANES`] lines at a time, compiled for
+    /// the widest registers the processor has, for a lumped wheel on a rational track (a
+    /// sweep's), one at a time otherwise.
+    pub(crate) fn receptance_sums(&self, fundamental: f64, count: usize) -> Vec<Complex64> {
+        let omega = |m: usize| m as f64 * fundamental * std::f64::consts::TAU;
+        match (&self.wheel, &self.track) {
+            (WheelModel::Lumped(wheel), TrackReceptance::Rational(track)) => pulp::Arch::new()
+                .dispatch(LumpedOnRational {
+                    wheel,
+                    track,
+                    contact: 1.0 / self.contact_stiffness,
+                    omega: &omega,
+                    count,
+                }),
+            _ => (0..count)
+                .map(|m| self.receptances(omega(m)).sum())
+                .collect(),
+        }
+    }
+
     /// The contact force of a roughness spectrum [m → N], eq. (9): F = −R/(α^W + α^C + α^R).
     pub fn force(&self, roughness: &LineSpectrum) -> LineSpectrum {
         roughness.map_fluctuation(|f, r| -r / self.receptances(f * std::f64::consts::TAU).sum())
@@ -155,11 +177,42 @@ impl LinearInteraction {
     }
 }
 
+/// [`LinearInteraction::receptance_sums`] of a lumped wheel on a rational track, as an
+/// operation compiled for each instruction set.
+struct LumpedOnRational<'a, F> {
+    wheel: &'a LumpedWheel,
+    track: &'a RationalReceptance,
+    contact: f64,
+    omega: &'a F,
+    count: usize,
+}
+
+impl<F: Fn(usize) -> f64> pulp::WithSimd for LumpedOnRational<'_, F> {
+    type Output = Vec<Complex64>;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _: S) -> Vec<Complex64> {
+        let mut sums = Vec::with_capacity(self.count);
+        for first in (0..self.count).step_by(LANES) {
+            let mut omega = [0.0; LANES];
+            for (j, w) in omega.iter_mut().enumerate() {
+                *w = (self.omega)(first + j);
+            }
+            let wheel = self.wheel.receptance_lanes(&omega);
+            let rail = self.track.receptance_lanes(&omega);
+            let contact = Lanes::splat(Complex64::new(self.contact, 0.0));
+            let sum = wheel.add(&contact).add(&rail);
+            for j in 0..LANES.min(self.count - first) {
+                sums.push(sum.get(j));
+            }
+        }
+        sums
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::track::RationalReceptance;
-    use crate::wheel::LumpedWheel;
 
     fn paper(load: f64) -> LinearInteraction {
         LinearInteraction::linearised(
@@ -169,6 +222,28 @@ mod tests {
             RationalReceptance::wu_thompson_2002().into(),
         )
         .unwrap()
+    }
+
+    #[test]
+    fn the_sums_in_lanes_are_the_sums_one_line_at_a_time() {
+        // 37 lines: four chunks of eight and a part; the three-mass wheel for a longer chain.
+        for wheel in [LumpedWheel::two_mass(), LumpedWheel::three_mass()] {
+            let interaction = LinearInteraction::linearised(
+                wheel.into(),
+                &HertzContact::default(),
+                60e3,
+                RationalReceptance::wu_thompson_2002().into(),
+            )
+            .unwrap();
+            let fundamental = 0.9618;
+            let sums = interaction.receptance_sums(fundamental, 37);
+            assert_eq!(sums.len(), 37);
+            // Line 0 is the mean, where a free wheel's receptance is not finite.
+            for (m, sum) in sums.iter().enumerate().skip(1) {
+                let omega = m as f64 * fundamental * std::f64::consts::TAU;
+                assert_eq!(*sum, interaction.receptances(omega).sum(), "line {m}");
+            }
+        }
     }
 
     fn roughness() -> LineSpectrum {

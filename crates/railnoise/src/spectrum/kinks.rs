@@ -31,6 +31,8 @@
 use std::f64::consts::{PI, TAU};
 
 use num_complex::Complex64;
+
+use crate::spectrum::lanes::{Lanes, LANES};
 use serde::{Deserialize, Serialize};
 
 /// A jump of a signal's rate of change at a time within its period.
@@ -44,11 +46,6 @@ pub struct SlopeJump {
 
 /// Lines between two exact re-anchorings of the phasors stepped from line to line.
 const BLOCK: usize = 512;
-
-/// Lines corrected side by side: the phasors of a chunk are its first line's times fixed
-/// powers, so that the chunk's arithmetic runs down plain arrays in the vector registers and
-/// only one product per chunk and phasor is chained from line to line.
-const LANES: usize = 8;
 
 /// Corrects lines 0 … of an N-point discrete Fourier transform X_m = Σ x_k e^{−2πimk/N} of
 /// the samples of one period T for the kinks: adds α (N c_m/α − S_m) of each (module docs),
@@ -82,6 +79,8 @@ pub(crate) fn correct_lines(
                 Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
             ]
         };
+        // Lines side by side: the phasors of a chunk are its first line's times fixed powers,
+        // so that only one product per chunk and phasor is chained from line to line.
         let powers = [0, 1, 2].map(|i| Lanes::of(|j| phasors(j)[i]));
         let stride = phasors(LANES);
         pulp::Arch::new().dispatch(Lines {
@@ -128,38 +127,6 @@ impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
                 }
             }
         }
-    }
-}
-
-/// Unit phasors of [`LANES`] consecutive lines, real and imaginary parts apart.
-struct Lanes {
-    re: [f64; LANES],
-    im: [f64; LANES],
-}
-
-impl Lanes {
-    fn of(phasor: impl Fn(usize) -> Complex64) -> Self {
-        let p: [Complex64; LANES] = std::array::from_fn(phasor);
-        Lanes {
-            re: p.map(|p| p.re),
-            im: p.map(|p| p.im),
-        }
-    }
-
-    /// These phasors times `base`.
-    #[inline(always)]
-    fn times(&self, base: Complex64) -> Lanes {
-        // Plain loops: closures (as in `array::from_fn`) may be left out of line, and then
-        // are not compiled for the dispatched instruction set.
-        let mut product = Lanes {
-            re: [0.0; LANES],
-            im: [0.0; LANES],
-        };
-        for j in 0..LANES {
-            product.re[j] = base.re * self.re[j] - base.im * self.im[j];
-            product.im[j] = base.re * self.im[j] + base.im * self.re[j];
-        }
-        product
     }
 }
 

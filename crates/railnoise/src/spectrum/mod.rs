@@ -43,6 +43,7 @@ mod bands;
 mod chirp;
 mod fourier;
 mod kinks;
+pub(crate) mod lanes;
 mod levels;
 mod table;
 mod weighting;

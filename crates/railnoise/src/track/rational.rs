@@ -8,6 +8,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::spectrum::lanes::{Lanes, LANES};
 use crate::track::TrackStateSpace;
 use crate::units::Unit;
 
@@ -117,6 +118,13 @@ impl RationalReceptance {
         numerator / denominator
     }
 
+    /// [`RationalReceptance::receptance`] at [`LANES`] angular frequencies at once, to the
+    /// bit.
+    #[inline(always)]
+    pub(crate) fn receptance_lanes(&self, omega: &[f64; LANES]) -> Lanes {
+        horner_lanes(0.0, &self.numerator, omega).div(&horner_lanes(1.0, &self.denominator, omega))
+    }
+
     /// The first frequency [Hz] at which the track would give energy to the wheel rather than
     /// take it, with Im H / |H| there; `None` for a passive track.
     ///
@@ -193,6 +201,21 @@ impl RationalReceptance {
         c[0] = 1.0;
         TrackStateSpace::new(n, a, self.numerator.clone(), c)
     }
+}
+
+/// The polynomial of `coefficients` (highest power first, after a leading `start`) at s = iω
+/// in each lane, by Horner's rule as Complex64 does it (s's real part 0 multiplies too).
+#[inline(always)]
+fn horner_lanes(start: f64, coefficients: &[f64], omega: &[f64; LANES]) -> Lanes {
+    let mut acc = Lanes::splat(Complex64::new(start, 0.0));
+    for &b in coefficients {
+        for j in 0..LANES {
+            let (re, im) = (acc.re[j], acc.im[j]);
+            acc.re[j] = re * 0.0 - im * omega[j] + b;
+            acc.im[j] = re * omega[j] + im * 0.0;
+        }
+    }
+    acc
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::spectrum::lanes::{Lanes, LANES};
 use crate::units::{require_non_negative, require_positive, Unit};
 
 /// Most masses a chain may have; the time integrator keeps its state on the stack.
@@ -144,6 +145,31 @@ impl LumpedWheel {
         }
         1.0 / stiffness
     }
+
+    /// [`LumpedWheel::receptance`] at [`LANES`] angular frequencies at once, to the bit.
+    #[inline(always)]
+    pub(crate) fn receptance_lanes(&self, omega: &[f64; LANES]) -> Lanes {
+        let mut stiffness = mass_lanes(omega, self.masses[0]);
+        for (i, (&k, &c)) in self.stiffnesses.iter().zip(&self.dampings).enumerate() {
+            let mut joint = Lanes::splat(Complex64::new(k, 0.0));
+            for (im, w) in joint.im.iter_mut().zip(omega) {
+                *im = w * c;
+            }
+            let coupled = joint.mul(&stiffness).div(&joint.add(&stiffness));
+            stiffness = mass_lanes(omega, self.masses[i + 1]).add(&coupled);
+        }
+        stiffness.divide(1.0)
+    }
+}
+
+/// −ω² m at each lane's ω.
+#[inline(always)]
+fn mass_lanes(omega: &[f64; LANES], mass: f64) -> Lanes {
+    let mut lanes = Lanes::splat(Complex64::new(0.0, 0.0));
+    for (re, w) in lanes.re.iter_mut().zip(omega) {
+        *re = -w * w * mass;
+    }
+    lanes
 }
 
 #[cfg(test)]
