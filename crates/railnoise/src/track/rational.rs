@@ -209,10 +209,8 @@ impl RationalReceptance {
 fn horner_lanes(start: f64, coefficients: &[f64], omega: &[f64; LANES]) -> Lanes {
     let mut acc = Lanes::splat(Complex64::new(start, 0.0));
     for &b in coefficients {
-        for j in 0..LANES {
-            let (re, im) = (acc.re[j], acc.im[j]);
-            acc.re[j] = re * 0.0 - im * omega[j] + b;
-            acc.im[j] = re * omega[j] + im * 0.0;
+        for ((re, im), w) in acc.re.iter_mut().zip(&mut acc.im).zip(omega) {
+            (*re, *im) = (*re * 0.0 - *im * w + b, *re * w + *im * 0.0);
         }
     }
     acc
