@@ -84,23 +84,26 @@ fn fig13_sweep(bencher: Bencher) {
 
 /// The Fig. 13 sweep as `railnoise sweep` computes it: the four flats × 10…200 km/h at
 /// 100 kN, each revolution recorded until it has settled (the rest in closed form) for its
-/// spectra, band levels and R_eq 10 Hz–10 kHz. Run with `RAYON_NUM_THREADS=1` for the
-/// one-core figure.
+/// spectra, band levels and R_eq 10 Hz–10 kHz, keeping the levels
+/// ([`railnoise::study::sweep_levels`]). Run with `RAYON_NUM_THREADS=1` for the one-core
+/// figure.
 #[divan::bench(sample_count = 10)]
 fn fig13_sweep_with_spectra(bencher: Bencher) {
     let (flats, speeds, bands) = fig13_grid();
-    bencher.bench(|| railnoise::study::sweep(&flats, &speeds, &[100.0], &bands, &|| {}).unwrap());
+    bencher.bench(|| {
+        railnoise::study::sweep_levels(&flats, &speeds, &[100.0], &bands, &|| {}).unwrap()
+    });
 }
 
 /// The 240-case sweep of `railnoise sweep scenarios/flats-fig13.toml --speeds-kmh 10:200:10
-/// --loads-kn 25,50,100`, with spectra. Its time with `RAYON_NUM_THREADS=1` and `=2` gives the
-/// parallel efficiency.
+/// --loads-kn 25,50,100`, with spectra, keeping the levels as the command does. Its time with
+/// `RAYON_NUM_THREADS=1` and `=2` gives the parallel efficiency.
 #[divan::bench(sample_count = 10)]
 fn sweep_240_with_spectra(bencher: Bencher) {
     let (flats, speeds, bands) = fig13_grid();
-    bencher.bench(|| {
-        railnoise::study::sweep(&flats, &speeds, &[25.0, 50.0, 100.0], &bands, &|| {}).unwrap()
-    });
+    let loads = [25.0, 50.0, 100.0];
+    bencher
+        .bench(|| railnoise::study::sweep_levels(&flats, &speeds, &loads, &bands, &|| {}).unwrap());
 }
 
 /// One point of that sweep split in two, at 10 and 80 km/h: the integration of the reference
