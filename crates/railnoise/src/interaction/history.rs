@@ -69,28 +69,36 @@ thread_local! {
 }
 
 impl TimeHistory {
-    pub(crate) fn with_capacity(samples: usize) -> Self {
-        let vector = || {
+    /// An empty history with room for `samples` in the columns a run records: time, force
+    /// and x₀, and with `responses` the wheel's and rail's motion and the gap (a run with a
+    /// closed-form tail records no responses, and its columns for them stay unallocated).
+    pub(crate) fn with_capacity(samples: usize, responses: bool) -> Self {
+        let vector = |recorded: bool| {
+            if !recorded {
+                return Vec::new();
+            }
             let spare = SPARE.with(|spare| spare.borrow_mut().pop());
             let mut vector = spare.unwrap_or_default();
             vector.clear();
             vector.reserve(samples);
             vector
         };
+        // The columns every run records take the spare vectors first.
+        let (time, contact_force, trajectory) = (vector(true), vector(true), vector(true));
         TimeHistory {
-            time: vector(),
-            contact_force: vector(),
-            wheel_displacement: vector(),
-            wheel_velocity: vector(),
-            rail_displacement: vector(),
-            trajectory: vector(),
-            gap: vector(),
+            time,
+            contact_force,
+            wheel_displacement: vector(responses),
+            wheel_velocity: vector(responses),
+            rail_displacement: vector(responses),
+            trajectory,
+            gap: vector(responses),
             kinks: Vec::new(),
         }
     }
 
     /// Hands the history's vectors to the next run on this thread (a sweep's points, whose
-    /// histories are dropped once their spectra are taken).
+    /// histories are dropped once their spectra are taken); columns never allocated are left.
     pub(crate) fn recycle(self) {
         let vectors = [
             self.time,
@@ -105,7 +113,8 @@ impl TimeHistory {
             let mut spare = spare.borrow_mut();
             // One history's worth at most.
             let room = vectors.len().saturating_sub(spare.len());
-            spare.extend(vectors.into_iter().take(room));
+            let allocated = vectors.into_iter().filter(|v| v.capacity() > 0);
+            spare.extend(allocated.take(room));
         });
     }
 

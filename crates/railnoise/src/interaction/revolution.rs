@@ -206,7 +206,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             input: self.input(0.0),
             next_break: 0,
             monitor: ImpactMonitor::new(self.simulator.system.static_load),
-            history: record.then(|| TimeHistory::with_capacity(capacity)),
+            history: record.then(|| TimeHistory::with_capacity(capacity, !closed_form)),
             range: track_range.then(|| self.kernel.zero()),
             tail: None,
             closed_form,
