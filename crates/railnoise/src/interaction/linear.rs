@@ -132,25 +132,25 @@ impl LinearInteraction {
     /// the widest registers the processor has, for a lumped wheel on a rational track (a
     /// sweep's), one at a time otherwise.
     pub(crate) fn receptance_sums(&self, fundamental: f64, count: usize) -> Vec<Complex64> {
-        let omega = |m: usize| m as f64 * fundamental * std::f64::consts::TAU;
         match (&self.wheel, &self.track) {
             (WheelModel::Lumped(wheel), TrackReceptance::Rational(track)) => pulp::Arch::new()
                 .dispatch(LumpedOnRational {
                     wheel,
                     track,
                     contact: 1.0 / self.contact_stiffness,
-                    omega: &omega,
+                    fundamental,
                     count,
                 }),
             _ => (0..count)
-                .map(|m| self.receptances(omega(m)).sum())
+                .map(|m| self.receptances(line_omega(m, fundamental)).sum())
                 .collect(),
         }
     }
 
     /// The contact force of a roughness spectrum [m → N], eq. (9): F = −R/(α^W + α^C + α^R).
     pub fn force(&self, roughness: &LineSpectrum) -> LineSpectrum {
-        roughness.map_fluctuation(|f, r| -r / self.receptances(f * std::f64::consts::TAU).sum())
+        let sums = self.receptance_sums(roughness.fundamental, roughness.lines.len());
+        roughness.map_lines(|m, r| -r / sums[m])
     }
 
     /// The response at the contact to a roughness spectrum [m], eq. (9).
@@ -179,28 +179,28 @@ impl LinearInteraction {
 
 /// [`LinearInteraction::receptance_sums`] of a lumped wheel on a rational track, as an
 /// operation compiled for each instruction set.
-struct LumpedOnRational<'a, F> {
+struct LumpedOnRational<'a> {
     wheel: &'a LumpedWheel,
     track: &'a RationalReceptance,
     contact: f64,
-    omega: &'a F,
+    fundamental: f64,
     count: usize,
 }
 
-impl<F: Fn(usize) -> f64> pulp::WithSimd for LumpedOnRational<'_, F> {
+impl pulp::WithSimd for LumpedOnRational<'_> {
     type Output = Vec<Complex64>;
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _: S) -> Vec<Complex64> {
+        let contact = Lanes::splat(Complex64::new(self.contact, 0.0));
         let mut sums = Vec::with_capacity(self.count);
         for first in (0..self.count).step_by(LANES) {
             let mut omega = [0.0; LANES];
             for (j, w) in omega.iter_mut().enumerate() {
-                *w = (self.omega)(first + j);
+                *w = line_omega(first + j, self.fundamental);
             }
             let wheel = self.wheel.receptance_lanes(&omega);
             let rail = self.track.receptance_lanes(&omega);
-            let contact = Lanes::splat(Complex64::new(self.contact, 0.0));
             let sum = wheel.add(&contact).add(&rail);
             for j in 0..LANES.min(self.count - first) {
                 sums.push(sum.get(j));
@@ -208,6 +208,13 @@ impl<F: Fn(usize) -> f64> pulp::WithSimd for LumpedOnRational<'_, F> {
         }
         sums
     }
+}
+
+/// The angular frequency of line m of a spectrum of fundamental f₁ [Hz]: 2π m f₁, as
+/// [`LineSpectrum::frequency`] gives the frequency.
+#[inline(always)]
+fn line_omega(m: usize, fundamental: f64) -> f64 {
+    m as f64 * fundamental * std::f64::consts::TAU
 }
 
 #[cfg(test)]

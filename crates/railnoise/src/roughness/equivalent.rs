@@ -3,7 +3,6 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use num_complex::Complex64;
 
 use crate::interaction::{InputKink, LinearInteraction, SettledTail, TimeHistory};
 use crate::spectrum::{
@@ -17,20 +16,7 @@ use crate::units::{require_positive, Unit};
 /// It inverts [`LinearInteraction::force`] exactly: for a linear run R_eq is the input.
 pub fn equivalent_roughness(force: &LineSpectrum, interaction: &LinearInteraction) -> LineSpectrum {
     let sums = interaction.receptance_sums(force.fundamental, force.lines.len());
-    let lines = (force.lines.iter().zip(sums).enumerate())
-        .map(|(m, (&force, sum))| {
-            if m == 0 {
-                Complex64::new(0.0, 0.0)
-            } else {
-                -force * sum
-            }
-        })
-        .collect();
-    LineSpectrum {
-        fundamental: force.fundamental,
-        lines,
-        upper_limit: force.upper_limit,
-    }
+    force.map_lines(|m, force| -force * sums[m])
 }
 
 /// The spectra of one wheel revolution of a time-domain run, in a set of bands.

@@ -322,6 +322,15 @@ impl LineSpectrum {
     /// A spectrum with every line m ≥ 1 mapped by `f(frequency [Hz], a_m)` and the mean set
     /// to zero: how a linear relation between fluctuations (a receptance) acts on a spectrum.
     pub fn map_fluctuation(&self, mut f: impl FnMut(f64, Complex64) -> Complex64) -> LineSpectrum {
+        self.map_lines(|m, a| f(self.frequency(m), a))
+    }
+
+    /// As [`LineSpectrum::map_fluctuation`], with each line's index m in place of its
+    /// frequency: for values known line by line (the receptances' sums).
+    pub(crate) fn map_lines(
+        &self,
+        mut f: impl FnMut(usize, Complex64) -> Complex64,
+    ) -> LineSpectrum {
         let lines = self
             .lines
             .iter()
@@ -330,7 +339,7 @@ impl LineSpectrum {
                 if m == 0 {
                     Complex64::new(0.0, 0.0)
                 } else {
-                    f(self.frequency(m), a)
+                    f(m, a)
                 }
             })
             .collect();
