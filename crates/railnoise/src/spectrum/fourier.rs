@@ -82,30 +82,28 @@ fn transform_cost(length: usize) -> f64 {
 /// the 2 transforms each and the one shared cost less than their 3 each at their own lengths
 /// (the force and x₀ of a revolution at low speed, whose records are alike in length).
 fn transform_lengths(records: &[usize], lines: usize, n: usize) -> Vec<Option<usize>> {
-    let mut lengths: Vec<Option<usize>> = records
+    let own: Vec<Option<usize>> = records
         .iter()
         .map(|&m| Some(chirp::length(m, lines)).filter(|&l| prefers_chirp(l, n)))
         .collect();
-    let chirped: Vec<usize> = (records.iter().zip(&lengths))
-        .filter(|(&m, l)| m > 0 && l.is_some())
-        .map(|(&m, _)| m)
-        .collect();
-    if let Some(&longest) = chirped.iter().max() {
-        let shared = chirp::length(longest, lines);
-        let apart: f64 = chirped
-            .iter()
-            .map(|&m| 3.0 * transform_cost(chirp::length(m, lines)))
-            .sum();
-        let together = (2 * chirped.len() + 1) as f64 * transform_cost(shared);
-        if together < apart {
-            for (l, &m) in lengths.iter_mut().zip(records) {
-                if m > 0 && l.is_some() {
-                    *l = Some(shared);
-                }
-            }
-        }
+    // An empty record costs nothing, whatever its length.
+    let chirped = |i: &usize| records[*i] > 0 && own[*i].is_some();
+    let sharing: Vec<usize> = (0..records.len()).filter(chirped).collect();
+    let Some(longest) = sharing.iter().map(|&i| records[i]).max() else {
+        return own;
+    };
+    let shared = chirp::length(longest, lines);
+    let apart: f64 = (sharing.iter())
+        .filter_map(|&i| own[i])
+        .map(|l| 3.0 * transform_cost(l))
+        .sum();
+    let together = (2 * sharing.len() + 1) as f64 * transform_cost(shared);
+    if together >= apart {
+        return own;
     }
-    lengths
+    (0..records.len())
+        .map(|i| if chirped(&i) { Some(shared) } else { own[i] })
+        .collect()
 }
 
 /// The first `lines` lines of the real transform of a period of N whose first samples are

@@ -31,9 +31,9 @@
 use std::f64::consts::{PI, TAU};
 
 use num_complex::Complex64;
+use serde::{Deserialize, Serialize};
 
 use crate::spectrum::lanes::{Lanes, LANES};
-use serde::{Deserialize, Serialize};
 
 /// A jump of a signal's rate of change at a time within its period.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -117,10 +117,10 @@ impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
                     start.times(base[2]),
                 );
                 let first = b * BLOCK + c * LANES;
-                let (re, im) = self.kink.correction(first, &line_phase, &half, &start);
+                let correction = self.kink.correction(first, &line_phase, &half, &start);
                 let skip = usize::from(first == 0);
                 for (j, line) in chunk.iter_mut().enumerate().skip(skip) {
-                    *line += Complex64::new(re[j], im[j]);
+                    *line += correction.get(j);
                 }
                 for (phasor, step) in base.iter_mut().zip(self.stride) {
                     *phasor *= step;
@@ -141,14 +141,8 @@ impl Kink {
     /// The correction α (N c_m/α − S_m) of lines m₀ … m₀ + [`LANES`] − 1 from their phasors
     /// e^{−2πimφ}, e^{−iπm/N} and w^{m k₀} (not finite at m = 0, which is the mean's).
     #[inline(always)]
-    fn correction(
-        &self,
-        first: usize,
-        line_phase: &Lanes,
-        half: &Lanes,
-        start: &Lanes,
-    ) -> ([f64; LANES], [f64; LANES]) {
-        let (mut re, mut im) = ([0.0; LANES], [0.0; LANES]);
+    fn correction(&self, first: usize, line_phase: &Lanes, half: &Lanes, start: &Lanes) -> Lanes {
+        let mut correction = Lanes::splat(Complex64::new(0.0, 0.0));
         for j in 0..LANES {
             // sin(πm/N) = −Im e^{−iπm/N}, exact where 1 − cos(2πm/N) would cancel; w^{−m} is
             // the square of the half angle's conjugate, and 1 − σ(1 − w^{−m}) = u + iv.
@@ -158,10 +152,10 @@ impl Kink {
             let q = self.sampled / (4.0 * sine * sine);
             let m = (first + j) as f64;
             let e = self.exact / (m * m);
-            re[j] = line_phase.re[j] * e - (start.re[j] * u - start.im[j] * v) * q;
-            im[j] = line_phase.im[j] * e - (start.re[j] * v + start.im[j] * u) * q;
+            correction.re[j] = line_phase.re[j] * e - (start.re[j] * u - start.im[j] * v) * q;
+            correction.im[j] = line_phase.im[j] * e - (start.re[j] * v + start.im[j] * u) * q;
         }
-        (re, im)
+        correction
     }
 }
 
