@@ -20,6 +20,8 @@ use std::f64::consts::TAU;
 
 use num_complex::Complex64;
 
+use crate::spectrum::lanes::ANCHOR_BLOCK;
+
 /// The closed-form rest of a revolution's contact force, from the sample the run stopped at.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SettledTail {
@@ -133,11 +135,9 @@ impl pulp::WithSimd for TailLines<'_> {
         let (tail, count) = (self.tail, self.count);
         let decays = tail.decays();
         let mut lines = Vec::with_capacity(count);
-        // Each block starts from exact unit phasors and steps through its lines by products,
-        // so that the rounding of the products never accumulates over more than a block.
-        const BLOCK: usize = 512;
-        for first in (0..count).step_by(BLOCK) {
-            lines.extend(tail.force_dft_from(first, BLOCK.min(count - first), &decays));
+        // Each block starts from exact unit phasors and steps through its lines by products.
+        for first in (0..count).step_by(ANCHOR_BLOCK) {
+            lines.extend(tail.force_dft_from(first, ANCHOR_BLOCK.min(count - first), &decays));
         }
         lines
     }

@@ -33,7 +33,7 @@ use std::f64::consts::{PI, TAU};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
-use crate::spectrum::lanes::{Lanes, LANES};
+use crate::spectrum::lanes::{Lanes, ANCHOR_BLOCK as BLOCK, LANES};
 
 /// A jump of a signal's rate of change at a time within its period.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -43,9 +43,6 @@ pub struct SlopeJump {
     /// Rate just after the kink minus the rate just before [signal unit/s].
     pub jump: f64,
 }
-
-/// Lines between two exact re-anchorings of the phasors stepped from line to line.
-const BLOCK: usize = 512;
 
 /// Corrects lines 0 … of an N-point discrete Fourier transform X_m = Σ x_k e^{−2πimk/N} of
 /// the samples of one period T for the kinks: adds α (N c_m/α − S_m) of each (module docs),

@@ -11,6 +11,10 @@ use num_complex::Complex64;
 /// Lines side by side.
 pub(crate) const LANES: usize = 8;
 
+/// Lines between two exact re-anchorings of phasors stepped from line to line by products:
+/// the products' rounding (some 1e-16 each) never accumulates over more than a block.
+pub(crate) const ANCHOR_BLOCK: usize = 512;
+
 /// [`LANES`] complex values.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Lanes {
