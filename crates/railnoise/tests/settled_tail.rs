@@ -124,3 +124,83 @@ fn the_second_order_tail_follows_the_integrated_force() {
     // term would be off by more. Measured: at most about 2e-5.
     assert!(worst <= 1e-3 / 6.0, "{worst}");
 }
+
+/// The largest change of a band level (force and R_eq) between two runs' spectra [dB].
+fn worst_band_change(a: &CaseSpectra, b: &CaseSpectra) -> f64 {
+    let mut worst: f64 = 0.0;
+    for (x, y) in a.bands.iter().zip(&b.bands) {
+        for (p, q) in [
+            (x.force_db(), y.force_db()),
+            (x.equivalent_roughness_db(), y.equivalent_roughness_db()),
+        ] {
+            if p.is_finite() || q.is_finite() {
+                worst = worst.max((p - q).abs());
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn long_steps_through_the_decay_keep_the_bands_of_the_whole_revolution() {
+    let bands = third_octave_bands();
+    let (mut worst_db, mut worst_peak) = (0.0f64, 0.0f64);
+    let (mut short_steps, mut long_steps) = (0, 0);
+    for load in [25e3, 100e3] {
+        for flat in paper::fig13_flats() {
+            let case = Case::reference().with_defect(flat).unwrap();
+            let case = resolving(&case.with_load(load).unwrap(), &bands).unwrap();
+            let whole = simulator(&case, false);
+            let short = simulator(&case, true);
+            let long = Simulator::new(
+                case.system.clone(),
+                SimulationOptions {
+                    closed_form_tail: true,
+                    long_decay_steps: true,
+                    ..case.options.clone()
+                },
+            )
+            .unwrap();
+            for speed_kmh in [10.0, 50.0, 100.0, 160.0] {
+                let speed = speed_kmh / 3.6;
+                let a = whole.run(&case.trajectory, speed).unwrap();
+                let b = short.run(&case.trajectory, speed).unwrap();
+                let c = long.run(&case.trajectory, speed).unwrap();
+                short_steps += b.steps;
+                long_steps += c.steps;
+                // The history keeps its grid up to where the tail takes over.
+                let tail = c.tail.as_ref().expect("a settled tail");
+                let history = c.history.as_ref().expect("a history");
+                assert_eq!(history.time.len(), tail.start);
+                assert!(
+                    (history.time.iter().enumerate()).all(|(k, &t)| t == k as f64 * c.time_step)
+                );
+                let (sa, sc) = (
+                    CaseSpectra::of(&case, speed, &a, &bands).unwrap(),
+                    CaseSpectra::of(&case, speed, &c, &bands).unwrap(),
+                );
+                worst_db = worst_db.max(worst_band_change(&sa, &sc));
+                let peak = c.summary.peak_force / a.summary.peak_force - 1.0;
+                worst_peak = worst_peak.max(peak.abs());
+                assert_eq!(
+                    c.summary.losses_of_contact.len(),
+                    a.summary.losses_of_contact.len(),
+                    "{} at {speed_kmh} km/h, {load} N",
+                    case.label
+                );
+            }
+        }
+    }
+    eprintln!(
+        "steps {short_steps} at the short step, {long_steps} with long steps; worst band \
+         {worst_db:.2e} dB, peak {worst_peak:.1e}"
+    );
+    // Measured 1.6e-4 dB (the settled tail alone: 1.8e-4). A tenth of the band tolerance, so
+    // that the automatic step's own error (0.0069 dB at worst) and this stay within 0.01 dB.
+    assert!(worst_db <= 1e-3, "{worst_db} dB");
+    // The long step is within the peak-force rule (1e-4); measured 1e-7 on the 240 cases.
+    assert!(worst_peak <= 1e-5, "{worst_peak}");
+    // Fewer steps: 32 % on these runs (37 % on the 160 runs of 10–200 km/h); at least 30 %.
+    let fewer = 1.0 - long_steps as f64 / short_steps as f64;
+    assert!(fewer >= 0.3, "{long_steps} of {short_steps}");
+}

@@ -38,6 +38,11 @@ impl Cubic {
         }
     }
 
+    /// The value at a time within the interval.
+    pub(crate) fn at(&self, time: f64) -> f64 {
+        self.value_at((time - self.start) / self.span)
+    }
+
     fn value_at(&self, s: f64) -> f64 {
         self.c[0] + s * (self.c[1] + s * (self.c[2] + s * self.c[3]))
     }

@@ -9,6 +9,7 @@
 
 mod balance;
 mod coupled;
+mod decay_step;
 mod hermite;
 mod kernel;
 mod monitor;
@@ -26,6 +27,7 @@ mod time_step;
 mod work;
 
 pub use coupled::{ContactReceptances, CoupledResponse, Receptance2};
+pub use decay_step::LONG_STEP_FORCE_FLOOR;
 pub use history::{InputKink, TimeHistory};
 pub use linear::{LinearInteraction, LinearResponse, Receptances};
 pub use settle::{CLOSED_FORM_TAIL_FRACTION, LINEAR_TAIL_FRACTION, SETTLED_FORCE_FRACTION};

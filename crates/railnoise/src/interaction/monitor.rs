@@ -14,7 +14,7 @@ pub(crate) struct ContactSample {
 }
 
 impl ContactSample {
-    fn force_knot(&self) -> Knot {
+    pub(crate) fn force_knot(&self) -> Knot {
         Knot {
             time: self.time,
             value: self.force,

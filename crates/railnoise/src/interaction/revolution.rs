@@ -4,6 +4,7 @@
 use crate::contact::ContactLaw;
 use crate::error::{Error, Result};
 use crate::geometry::WheelTrajectory;
+use crate::interaction::decay_step::{DecayStep, LONG_STEP_FORCE_FLOOR};
 use crate::interaction::kernel::{
     ContactState, Dynamic, Fixed, HertzLaw, Kernel, Law, LinearLaw, Shape,
 };
@@ -74,6 +75,8 @@ pub(super) struct Run<'a, S: Shape, L: Law> {
     grid: Grid,
     /// Rolled distances of the input's kinks within a revolution, sorted.
     breakpoints: Vec<f64>,
+    /// The long step of the free decay, for a run that may take it.
+    decay: Option<DecayStep>,
     steps: usize,
 }
 
@@ -98,6 +101,10 @@ struct Turning<S: Shape> {
     may_settle: bool,
     /// The end of the last defect [s].
     settle_after: f64,
+    /// The step at which the next check of whether the response has settled falls due.
+    next_check: usize,
+    /// The run may take long steps after the last defect ([`DecayStep`]).
+    long_steps: bool,
 }
 
 impl<S: Shape> Turning<S> {
@@ -129,12 +136,21 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         shape: S,
         law: L,
     ) -> Self {
+        let options = &simulator.options;
+        let long =
+            options.long_decay_steps && options.closed_form_tail && options.time_step.is_none();
+        let decay = simulator
+            .settle
+            .as_ref()
+            .filter(|_| long)
+            .and_then(|bound| DecayStep::new(bound.rates(), grid.step));
         Run {
             kernel: Kernel::new(&simulator.system, shape, law),
             simulator,
             trajectory,
             grid,
             breakpoints: trajectory.breakpoints(),
+            decay,
             steps: 0,
         }
     }
@@ -199,6 +215,12 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         let capacity = if closed_form { n.min(1 << 15) } else { n };
         // A defect that wraps round to the end of the revolution leaves no quiet end to stop in.
         let may_settle = single && self.trajectory.quiet_after_defects();
+        let settle_after = self.trajectory.end_of_defects() / self.grid.speed;
+        // Within a defect, long steps moved the 8 kHz band by up to 3.2e-3 dB (the four flats
+        // at 10–200 km/h, 25 and 100 kN, against the whole revolution at the short step), and
+        // a measured profile's table is not smooth between its ends: long steps wait for the
+        // end of the last defect.
+        let long_steps = self.decay.is_some() && closed_form && may_settle;
         Turning {
             k: 0,
             y,
@@ -211,7 +233,9 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             tail: None,
             closed_form,
             may_settle,
-            settle_after: self.trajectory.end_of_defects() / self.grid.speed,
+            settle_after,
+            next_check: 0,
+            long_steps,
         }
     }
 
@@ -221,17 +245,20 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     fn turn(&mut self, state: &mut Turning<S>) -> Result<bool> {
         match self.sample_step(state)? {
             None => Ok(true),
-            Some(stiffness) => {
-                self.step(state, stiffness)?;
+            Some((stiffness, sample)) => {
+                if !self.long_step(state, sample)? {
+                    self.step(state, stiffness)?;
+                }
                 Ok(false)
             }
         }
     }
 
     /// Takes the sample at step k: the monitor, the checks, the history. Returns the contact's
-    /// tangent stiffness if a step to k + 1 follows, `None` if the revolution ends at k.
+    /// tangent stiffness and the sample if a step from k follows, `None` if the revolution
+    /// ends at k.
     #[inline(always)]
-    fn sample_step(&mut self, state: &mut Turning<S>) -> Result<Option<f64>> {
+    fn sample_step(&mut self, state: &mut Turning<S>) -> Result<Option<(f64, ContactSample)>> {
         let n = self.grid.steps_per_revolution;
         let h = self.grid.step;
         let k = state.k;
@@ -248,9 +275,13 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             return Ok(None);
         }
         let settle = self.simulator.settle.as_ref().filter(|_| state.may_settle);
-        let checked = t > state.settle_after
-            && k.is_multiple_of(SETTLE_CHECK_INTERVAL)
-            && contact.compression > 0.0;
+        // Long steps may pass over a multiple of the interval: the check falls due at the first
+        // step on or after it.
+        let due = k >= state.next_check;
+        if due {
+            state.next_check = (k / SETTLE_CHECK_INTERVAL + 1) * SETTLE_CHECK_INTERVAL;
+        }
+        let checked = t > state.settle_after && due && contact.compression > 0.0;
         if let (Some(bound), true, true) = (settle, state.closed_form, checked) {
             let (peak, minimum) = state.monitor.extremes();
             let y = &state.y.as_ref()[..self.kernel.len()];
@@ -271,7 +302,53 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
                 return Ok(None);
             }
         }
-        Ok(Some(contact.stiffness))
+        Ok(Some((contact.stiffness, sample)))
+    }
+
+    /// The long step of the free decay from step k, from the sample there, if the run may
+    /// take it now ([`DecayStep`]): the force at the steps it passes over comes from the cubic
+    /// between its ends. Returns whether it was taken.
+    fn long_step(&mut self, state: &mut Turning<S>, start: ContactSample) -> Result<bool> {
+        let Some(decay) = self.decay else {
+            return Ok(false);
+        };
+        let h = self.grid.step;
+        let (k, m) = (state.k, decay.multiple);
+        let load = self.simulator.system.static_load;
+        let t = k as f64 * h;
+        let long = m as f64 * h;
+        let kink_ahead = (self.breakpoints.get(state.next_break))
+            .is_some_and(|&distance| distance / self.grid.speed < t + long + 1e-9 * h);
+        let near_loss = start.force < LONG_STEP_FORCE_FLOOR * load;
+        let too_soon = !state.long_steps || t < state.settle_after;
+        if too_soon || k + m > self.grid.steps_per_revolution || kink_ahead || near_loss {
+            return Ok(false);
+        }
+        let mut y = state.y;
+        let input = self.rk4(&mut y, &state.rate, t, long);
+        let mut rate = self.kernel.zero();
+        let contact = self.kernel.derivative(&y, input.0, &mut rate);
+        let end = self.sample(t + long, &contact, &rate, input.1);
+        if !(contact.force.is_finite() && end.compression_rate.is_finite()) {
+            return Err(diverged(t + long));
+        }
+        let Some(cubic) = DecayStep::cubic_above_floor(start.force_knot(), end.force_knot(), load)
+        else {
+            return Ok(false);
+        };
+        if let Some(history) = state.history.as_mut() {
+            for j in k + 1..k + m {
+                let time = j as f64 * h;
+                history.time.push(time);
+                history.contact_force.push(cubic.at(time));
+                history.trajectory.push(self.input(time).0);
+            }
+        }
+        state.y = y;
+        state.input = input;
+        state.k += m;
+        self.steps += 1;
+        Ok(true)
     }
 
     /// The step from k to k + 1, split at any kink of x₀ inside it.

@@ -174,6 +174,11 @@ impl SettleBound {
         (&self.quadratic, &self.rates)
     }
 
+    /// The modes' rates λᵢ [1/s] at the static load.
+    pub(crate) fn rates(&self) -> &[Complex64] {
+        &self.rates
+    }
+
     /// The modal amplitudes η = U⁻¹ (y − y_static).
     fn amplitudes(&self, y: &[f64]) -> Vec<Complex64> {
         let mut deviation = [0.0; MAX_STATES];

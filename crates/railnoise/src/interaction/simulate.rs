@@ -60,6 +60,14 @@ pub struct SimulationOptions {
     /// the history holds its time, contact force and x₀, and its other columns are empty.
     #[serde(default)]
     pub closed_form_tail: bool,
+    /// With `closed_form_tail` and the automatic step, step through the free decay after the
+    /// last defect at the largest multiple of the step within the peak-force rule
+    /// ([`STEP_PER_INVERSE_OMEGA`](crate::interaction::STEP_PER_INVERSE_OMEGA)), while the
+    /// force stays above [`LONG_STEP_FORCE_FLOOR`](crate::interaction::LONG_STEP_FORCE_FLOOR)
+    /// of W; the force at the steps passed over is the cubic interpolant of the long step's
+    /// ends, so the history keeps its grid.
+    #[serde(default)]
+    pub long_decay_steps: bool,
     /// Largest automatic step [s]: the spectra of a history resolve frequencies up to half
     /// its sampling rate, so a run whose spectra are wanted up to f needs h ≤ 1/(2f) however
     /// soft the system. `None`: the automatic step alone. A user step is not changed.
@@ -81,6 +89,7 @@ impl Default for SimulationOptions {
             record_history: true,
             stop_when_settled: false,
             closed_form_tail: false,
+            long_decay_steps: false,
             max_automatic_step: None,
             max_steps: DEFAULT_MAX_STEPS,
         }

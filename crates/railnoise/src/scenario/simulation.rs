@@ -95,6 +95,7 @@ impl SimulationSpec {
             record_history: true,
             stop_when_settled: false,
             closed_form_tail: false,
+            long_decay_steps: false,
             max_automatic_step: None,
             max_steps: self.max_steps.unwrap_or(DEFAULT_MAX_STEPS),
         })

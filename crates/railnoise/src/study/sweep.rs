@@ -94,6 +94,7 @@ fn sweep_keeping(
                 record_history: true,
                 stop_when_settled: false,
                 closed_form_tail: true,
+                long_decay_steps: true,
                 ..loaded.options.clone()
             };
             let simulator =
