@@ -116,7 +116,8 @@ impl SettleBound {
             .min(0.5 * (load - minimum))
             .min(fraction * load);
         let bound: f64 = (amplitudes.iter().zip(&self.weight))
-            .map(|(eta, w)| w * eta.norm())
+            // |η| without hypot's care for overflow: η is a deviation of metres and m/s.
+            .map(|(eta, w)| w * eta.norm_sqr().sqrt())
             .sum();
         bound < (SETTLED_FORCE_FRACTION * load).max(margin)
     }
@@ -179,15 +180,33 @@ impl SettleBound {
         &self.rates
     }
 
-    /// The modal amplitudes η = U⁻¹ (y − y_static).
-    fn amplitudes(&self, y: &[f64]) -> Vec<Complex64> {
+    /// The modal amplitudes η = U⁻¹ (y − y_static), on the stack: a run checks them every
+    /// few dozen steps.
+    fn amplitudes(&self, y: &[f64]) -> Modal {
         let mut deviation = [0.0; MAX_STATES];
         for (i, e) in self.equilibrium.iter().enumerate() {
             deviation[i] = y[i] - e;
         }
-        self.left
-            .iter()
-            .map(|row| row.iter().zip(&deviation).map(|(l, d)| l * d).sum())
-            .collect()
+        let mut eta = [Complex64::new(0.0, 0.0); MAX_STATES];
+        for (eta, row) in eta.iter_mut().zip(&self.left) {
+            *eta = row.iter().zip(&deviation).map(|(l, d)| l * d).sum();
+        }
+        Modal {
+            eta,
+            len: self.left.len(),
+        }
+    }
+}
+
+/// Modal amplitudes of a state.
+struct Modal {
+    eta: [Complex64; MAX_STATES],
+    len: usize,
+}
+
+impl std::ops::Deref for Modal {
+    type Target = [Complex64];
+    fn deref(&self) -> &[Complex64] {
+        &self.eta[..self.len]
     }
 }
