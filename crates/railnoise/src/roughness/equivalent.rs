@@ -163,7 +163,7 @@ impl ImpactSpectra {
         };
         let [force, trajectory] =
             LineSpectrum::from_records_and_tails([force, trajectory], step, period, limit)?
-                .map(|full| full.check_bands(bands).map(|()| full.truncated(limit)));
+                .map(|full| full.check_bands(bands).map(|()| full.into_truncated(limit)));
         let (force, trajectory) = (force?, trajectory?);
         let equivalent_roughness = equivalent_roughness(&force, interaction);
         Ok(ImpactSpectra {

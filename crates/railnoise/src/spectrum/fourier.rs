@@ -290,12 +290,14 @@ impl LineSpectrum {
             kinks::correct_lines(&mut transform, n, period, records[i].kinks);
             let tail = records[i].tail;
             let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
-            let lines = (transform.iter().enumerate())
-                .map(|(m, x)| rms_line(x + rest(m), m, n))
-                .collect();
+            // In place: a point's lines are some 10⁴ a spectrum at low speed, and a fresh
+            // vector of them is fresh pages.
+            for (m, x) in transform.iter_mut().enumerate() {
+                *x = rms_line(*x + rest(m), m, n);
+            }
             LineSpectrum {
                 fundamental: 1.0 / period,
-                lines,
+                lines: transform,
                 upper_limit: limit,
             }
         });
@@ -351,18 +353,29 @@ impl LineSpectrum {
     /// The lines up to and including `limit` [Hz] (at most [`LineSpectrum::upper_limit`]),
     /// which becomes the new upper limit.
     pub fn truncated(&self, limit: f64) -> LineSpectrum {
-        let limit = limit.min(self.upper_limit);
-        let count = self
-            .lines
-            .iter()
-            .enumerate()
-            .take_while(|(m, _)| self.frequency(*m) <= limit)
-            .count();
+        let (count, limit) = self.count_to(limit);
         LineSpectrum {
             fundamental: self.fundamental,
             lines: self.lines[..count].to_vec(),
             upper_limit: limit,
         }
+    }
+
+    /// [`LineSpectrum::truncated`] in place.
+    pub fn into_truncated(mut self, limit: f64) -> LineSpectrum {
+        let (count, limit) = self.count_to(limit);
+        self.lines.truncate(count);
+        self.upper_limit = limit;
+        self
+    }
+
+    /// The number of lines up to `limit` [Hz], and the limit within the upper one.
+    fn count_to(&self, limit: f64) -> (usize, f64) {
+        let limit = limit.min(self.upper_limit);
+        let count = (self.lines.iter().enumerate())
+            .take_while(|(m, _)| self.frequency(*m) <= limit)
+            .count();
+        (count, limit)
     }
 
     /// The narrowband levels: (frequency [Hz], level [dB re `reference`]) of each line m ≥ 1.
@@ -555,5 +568,10 @@ mod tests {
         let low = spectrum.truncated(10.0 / 64.0);
         assert_eq!(low.lines.len(), 11);
         assert_eq!(low.upper_limit, 10.0 / 64.0);
+        assert_eq!(spectrum.clone().into_truncated(10.0 / 64.0), low);
+        // A limit above the upper one keeps every line and the upper limit.
+        let all = spectrum.clone().into_truncated(1e9);
+        assert_eq!(all, spectrum.truncated(1e9));
+        assert_eq!(all.lines.len(), spectrum.lines.len());
     }
 }
