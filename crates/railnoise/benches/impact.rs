@@ -152,7 +152,7 @@ fn fig13_grid() -> (
 }
 
 /// The reference case prepared as a sweep prepares a point: step capped for the bands, the
-/// history recorded up to the settled tail.
+/// history recorded up to the settled tail, long steps through the decay.
 fn reference_point() -> (
     railnoise::scenario::Case,
     Simulator,
@@ -163,6 +163,7 @@ fn reference_point() -> (
         railnoise::study::resolving(&railnoise::scenario::Case::reference(), &bands).unwrap();
     let options = SimulationOptions {
         closed_form_tail: true,
+        long_decay_steps: true,
         ..case.options.clone()
     };
     let simulator = Simulator::new(case.system.clone(), options).unwrap();
