@@ -23,6 +23,7 @@ mod cnossos_flat;
 mod grid;
 mod hybrid_check;
 mod load;
+pub mod memory;
 mod noise;
 mod output;
 mod progress;

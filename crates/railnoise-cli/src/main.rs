@@ -4,5 +4,6 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    railnoise_cli::memory::keep_freed_memory();
     ExitCode::from(railnoise_cli::main_with(std::env::args_os()))
 }
