@@ -102,20 +102,27 @@ fn sweep_keeping(
             prepared.push((loaded, load_kn, simulator));
         }
     }
-    let points: Vec<(&Case, &Simulator, f64, f64)> = prepared
-        .iter()
-        .flat_map(|(case, load_kn, simulator)| {
-            speeds_kmh
-                .iter()
-                .map(move |&speed_kmh| (case, simulator, *load_kn, speed_kmh))
+    // Run a speed's loads one after the other: they share the revolution's count of steps, so
+    // the spectra's transform plans, chirp and filter kept per thread serve them all. The
+    // points are returned case by case, load by load, speed by speed.
+    let (loads, speeds) = (loads_kn.len(), speeds_kmh.len());
+    let points: Vec<(usize, &Case, &Simulator, f64, f64)> = (0..cases.len())
+        .flat_map(|c| (0..speeds).flat_map(move |s| (0..loads).map(move |l| (c, s, l))))
+        .map(|(c, s, l)| {
+            let (case, load_kn, simulator) = &prepared[c * loads + l];
+            let returned_at = (c * loads + l) * speeds + s;
+            (returned_at, case, simulator, *load_kn, speeds_kmh[s])
         })
         .collect();
-    let one = |&(case, simulator, load_kn, speed_kmh): &(&Case, &Simulator, f64, f64)| {
-        let point = run_point(case, simulator, load_kn, speed_kmh, bands, kept);
-        progress();
-        point
-    };
-    super::map_in_order(&points, one)
+    let one =
+        |&(at, case, simulator, load_kn, speed_kmh): &(usize, &Case, &Simulator, f64, f64)| {
+            let point = run_point(case, simulator, load_kn, speed_kmh, bands, kept);
+            progress();
+            point.map(|point| (at, point))
+        };
+    let mut run = super::map_in_order(&points, one)?;
+    run.sort_unstable_by_key(|&(at, _)| at);
+    Ok(run.into_iter().map(|(_, point)| point).collect())
 }
 
 fn run_point(
@@ -152,6 +159,36 @@ mod tests {
     use super::*;
     use crate::paper;
     use crate::spectrum::third_octave_bands;
+
+    #[test]
+    fn points_come_case_by_case_load_by_load_speed_by_speed() {
+        let bands = third_octave_bands();
+        let flats = paper::fig13_flats();
+        let cases: Vec<Case> = (flats[..2].iter())
+            .map(|flat| Case::reference().with_defect(flat.clone()).unwrap())
+            .collect();
+        let (speeds, loads) = ([150.0, 180.0], [50.0, 100.0]);
+        let points = sweep_levels(&cases, &speeds, &loads, &bands, &|| {}).unwrap();
+        let order: Vec<(&str, f64, f64)> = (points.iter())
+            .map(|p| (p.defect.as_str(), p.load_kn, p.speed_kmh))
+            .collect();
+        let (a, b) = (cases[0].label.as_str(), cases[1].label.as_str());
+        let expected = [
+            (a, 50.0, 150.0),
+            (a, 50.0, 180.0),
+            (a, 100.0, 150.0),
+            (a, 100.0, 180.0),
+            (b, 50.0, 150.0),
+            (b, 50.0, 180.0),
+            (b, 100.0, 150.0),
+            (b, 100.0, 180.0),
+        ];
+        assert_eq!(order, expected);
+        // Each point is its own run, whatever ran beside it.
+        let alone = sweep_levels(&cases[1..], &speeds[1..], &loads[..1], &bands, &|| {}).unwrap();
+        assert_eq!(points[5].summary, alone[0].summary);
+        assert_eq!(points[5].spectra.bands, alone[0].spectra.bands);
+    }
 
     #[test]
     fn a_sweep_of_levels_has_the_levels_of_a_whole_sweep_and_no_lines() {
