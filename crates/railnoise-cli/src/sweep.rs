@@ -133,14 +133,16 @@ fn sweep_bands_csv(points: &[SweepPoint]) -> Result<Vec<u8>> {
 fn band_rows(points: &[SweepPoint]) -> Result<Vec<u8>> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     for point in points {
+        // The point's cells once, for its 31 rows.
+        let (speed, load) = (point.speed_kmh.to_string(), point.load_kn.to_string());
         for band in &point.spectra.bands {
-            let mut cells = vec![
-                point.defect.clone(),
-                point.speed_kmh.to_string(),
-                point.load_kn.to_string(),
-            ];
-            cells.extend(BandRow::of(band).cells());
-            writer.write_record(&cells)?;
+            let cells = BandRow::of(band).cells();
+            let point_cells = [point.defect.as_str(), speed.as_str(), load.as_str()];
+            writer.write_record(
+                point_cells
+                    .into_iter()
+                    .chain(cells.iter().map(String::as_str)),
+            )?;
         }
     }
     Ok(writer.into_inner()?)
