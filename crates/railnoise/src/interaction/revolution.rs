@@ -103,8 +103,6 @@ struct Turning<S: Shape> {
     settle_after: f64,
     /// The step at which the next check of whether the response has settled falls due.
     next_check: usize,
-    /// The run may take long steps after the last defect ([`DecayStep`]).
-    long_steps: bool,
 }
 
 impl<S: Shape> Turning<S> {
@@ -136,9 +134,9 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         shape: S,
         law: L,
     ) -> Self {
+        // Only a closed-form-tail run that may settle takes them ([`Run::long_step`]).
         let options = &simulator.options;
-        let long =
-            options.long_decay_steps && options.closed_form_tail && options.time_step.is_none();
+        let long = options.long_decay_steps && options.time_step.is_none();
         let decay = simulator
             .settle
             .as_ref()
@@ -216,11 +214,6 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         // A defect that wraps round to the end of the revolution leaves no quiet end to stop in.
         let may_settle = single && self.trajectory.quiet_after_defects();
         let settle_after = self.trajectory.end_of_defects() / self.grid.speed;
-        // Within a defect, long steps moved the 8 kHz band by up to 3.2e-3 dB (the four flats
-        // at 10–200 km/h, 25 and 100 kN, against the whole revolution at the short step), and
-        // a measured profile's table is not smooth between its ends: long steps wait for the
-        // end of the last defect.
-        let long_steps = self.decay.is_some() && closed_form && may_settle;
         Turning {
             k: 0,
             y,
@@ -235,7 +228,6 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             may_settle,
             settle_after,
             next_check: 0,
-            long_steps,
         }
     }
 
@@ -308,20 +300,28 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     /// The long step of the free decay from step k, from the sample there, if the run may
     /// take it now ([`DecayStep`]): the force at the steps it passes over comes from the cubic
     /// between its ends. Returns whether it was taken.
+    ///
+    /// Only after the last defect of a run that stops at its settled tail: within a defect,
+    /// long steps moved the 8 kHz band by up to 3.2e-3 dB (the four flats at 10–200 km/h, 25
+    /// and 100 kN, against the whole revolution at the short step), and a measured profile's
+    /// table is not smooth between its ends.
     fn long_step(&mut self, state: &mut Turning<S>, start: ContactSample) -> Result<bool> {
         let Some(decay) = self.decay else {
             return Ok(false);
         };
         let h = self.grid.step;
         let (k, m) = (state.k, decay.multiple);
-        let load = self.simulator.system.static_load;
         let t = k as f64 * h;
+        // Called at every step: the cheap refusals first.
+        if !(state.closed_form && state.may_settle) || t < state.settle_after {
+            return Ok(false);
+        }
+        let load = self.simulator.system.static_load;
         let long = m as f64 * h;
         let kink_ahead = (self.breakpoints.get(state.next_break))
             .is_some_and(|&distance| distance / self.grid.speed < t + long + 1e-9 * h);
         let near_loss = start.force < LONG_STEP_FORCE_FLOOR * load;
-        let too_soon = !state.long_steps || t < state.settle_after;
-        if too_soon || k + m > self.grid.steps_per_revolution || kink_ahead || near_loss {
+        if k + m > self.grid.steps_per_revolution || kink_ahead || near_loss {
             return Ok(false);
         }
         let mut y = state.y;
@@ -341,7 +341,8 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
                 let time = j as f64 * h;
                 history.time.push(time);
                 history.contact_force.push(cubic.at(time));
-                history.trajectory.push(self.input(time).0);
+                // After the last defect of a run that may settle, x₀ is zero to the end.
+                history.trajectory.push(0.0);
             }
         }
         state.y = y;
