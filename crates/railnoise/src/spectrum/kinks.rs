@@ -78,7 +78,8 @@ pub(crate) fn correct_lines(
         };
         // Lines side by side: the phasors of a chunk are its first line's times fixed powers,
         // so that only one product per chunk and phasor is chained from line to line.
-        let powers = [0, 1, 2].map(|i| Lanes::of(|j| phasors(j)[i]));
+        let lanes: [[Complex64; 3]; LANES] = std::array::from_fn(phasors);
+        let powers = [0, 1, 2].map(|i| Lanes::of(|j| lanes[j][i]));
         let stride = phasors(LANES);
         pulp::Arch::new().dispatch(Lines {
             transform: &mut *transform,
