@@ -161,11 +161,7 @@ fn reference_point() -> (
     let bands = railnoise::spectrum::third_octave_bands();
     let case =
         railnoise::study::resolving(&railnoise::scenario::Case::reference(), &bands).unwrap();
-    let options = SimulationOptions {
-        closed_form_tail: true,
-        long_decay_steps: true,
-        ..case.options.clone()
-    };
+    let options = case.options.clone().for_spectra();
     let simulator = Simulator::new(case.system.clone(), options).unwrap();
     (case, simulator, bands)
 }

@@ -152,15 +152,8 @@ fn long_steps_through_the_decay_keep_the_bands_of_the_whole_revolution() {
             let case = resolving(&case.with_load(load).unwrap(), &bands).unwrap();
             let whole = simulator(&case, false);
             let short = simulator(&case, true);
-            let long = Simulator::new(
-                case.system.clone(),
-                SimulationOptions {
-                    closed_form_tail: true,
-                    long_decay_steps: true,
-                    ..case.options.clone()
-                },
-            )
-            .unwrap();
+            let long =
+                Simulator::new(case.system.clone(), case.options.clone().for_spectra()).unwrap();
             for speed_kmh in [10.0, 50.0, 100.0, 160.0] {
                 let speed = speed_kmh / 3.6;
                 let a = whole.run(&case.trajectory, speed).unwrap();

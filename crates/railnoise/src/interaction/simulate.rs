@@ -105,6 +105,20 @@ impl SimulationOptions {
             ..Self::default()
         }
     }
+
+    /// These options for a run whose history is only for its spectra, as a sweep runs it:
+    /// one revolution recorded up to its settled tail
+    /// ([`closed_form_tail`](SimulationOptions::closed_form_tail)), with long steps through
+    /// the decay ([`long_decay_steps`](SimulationOptions::long_decay_steps)).
+    pub fn for_spectra(self) -> Self {
+        SimulationOptions {
+            record_history: true,
+            stop_when_settled: false,
+            closed_form_tail: true,
+            long_decay_steps: true,
+            ..self
+        }
+    }
 }
 
 /// The outcome of a run.

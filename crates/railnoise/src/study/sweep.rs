@@ -2,7 +2,7 @@
 //! revolution (Fig. 13 and the levels of section 6.1).
 
 use crate::error::Result;
-use crate::interaction::{ImpactSummary, SimulationOptions, Simulator};
+use crate::interaction::{ImpactSummary, Simulator};
 use crate::scenario::{naming_the_step, Case};
 use crate::spectrum::Band;
 use crate::study::outcome::resolving;
@@ -33,8 +33,9 @@ pub struct SweepPoint {
 ///
 /// Each case keeps its own `[simulation]` settings (step, revolutions); the history of the
 /// last revolution is always recorded, since the spectra need every step, up to where the
-/// response has settled and the rest follows in closed form
-/// ([`SimulationOptions::closed_form_tail`]). What does not
+/// response has settled and the rest follows in closed form, with long steps through the decay
+/// ([`SimulationOptions::for_spectra`](crate::interaction::SimulationOptions::for_spectra)).
+/// What does not
 /// depend on the speed (the automatic step, the modal bounds) is prepared once per case and
 /// load.
 ///
@@ -90,13 +91,7 @@ fn sweep_keeping(
             let loaded = case.with_load(load_kn * KN)?;
             // The spectra need the force and x₀ of the whole revolution, which the settled
             // tail gives in closed form once the impact has died down.
-            let options = SimulationOptions {
-                record_history: true,
-                stop_when_settled: false,
-                closed_form_tail: true,
-                long_decay_steps: true,
-                ..loaded.options.clone()
-            };
+            let options = loaded.options.clone().for_spectra();
             let simulator =
                 Simulator::new(loaded.system.clone(), options).map_err(naming_the_step)?;
             prepared.push((loaded, load_kn, simulator));
