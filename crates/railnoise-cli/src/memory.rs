@@ -4,7 +4,7 @@
 /// largest dynamic mmap threshold (32 MiB on 64-bit targets), less room for its header.
 const RESERVATION: usize = 16 << 20;
 
-/// Reserves and frees a block of [`RESERVATION`] bytes, never touched, so that later blocks of
+/// Reserves and frees a block of 16 MiB (`RESERVATION`), never touched, so that later blocks of
 /// up to that size are reused rather than returned to the system and faulted in afresh.
 ///
 /// A sweep's points each allocate their line spectra (some 10⁴ lines of 16 bytes a spectrum at

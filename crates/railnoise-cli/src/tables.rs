@@ -57,7 +57,7 @@ pub fn run(scenario: Option<&ScenarioText>, history: HistoryRows) -> Result<File
     Ok(crate::run::run_outputs(&loaded, &outcomes, history, false)?.into_files())
 }
 
-/// `railnoise sweep`: `sweep.csv` and `sweep_bands.csv`, over speeds [km/h] and loads [kN]
+/// `railnoise sweep`: `sweep.csv` and `sweep_bands.csv`, over speeds [km/h] and loads \[kN\]
 /// (the scenario's load for `None`), with a progress bar on standard error if `progress`.
 ///
 /// # Errors

@@ -13,7 +13,7 @@ const OUTLINE: [usize; 9] = [0, 4, 1, 5, 2, 6, 3, 7, 0];
 /// Figure height [px]; the width follows from the section's aspect ratio.
 const HEIGHT: u32 = 900;
 
-/// Every element of the mesh in the (z, r) plane [mm], equal scales on both axes, with the
+/// Every element of the mesh in the (z, r) plane \[mm\], equal scales on both axes, with the
 /// contact node marked.
 pub fn mesh_figure(mesh: &Mesh, title: &str) -> Result<Figure> {
     figure(&MeshPlot::new(mesh, title))

@@ -80,7 +80,7 @@ pub struct ReferenceCurve {
     pub label: String,
     /// The speed it is for [km/h].
     pub speed_kmh: f64,
-    /// Band frequencies [Hz].
+    /// Band frequencies \[Hz\].
     pub bands_hz: Vec<f64>,
     /// Levels [dB re 1 pW].
     pub levels_db: Vec<f64>,

@@ -88,13 +88,13 @@ pub enum Error {
     Overlap {
         /// Label of the defect that starts first.
         first: String,
-        /// Where it starts around the tread [m].
+        /// Where it starts around the tread \[m\].
         first_start: f64,
-        /// Where it ends around the tread [m] (beyond the circumference when it wraps).
+        /// Where it ends around the tread \[m\] (beyond the circumference when it wraps).
         first_end: f64,
         /// Label of the defect it runs into.
         second: String,
-        /// Where that one starts [m] (plus the circumference when it wraps).
+        /// Where that one starts \[m\] (plus the circumference when it wraps).
         second_start: f64,
     },
     /// Two parameters that must agree do not (free-form: no caller matches on these).
@@ -137,9 +137,9 @@ pub enum Error {
          system ({reason}); use a step below the limit or leave it to the automatic choice"
     )]
     TimeStepTooLarge {
-        /// The requested step [µs].
+        /// The requested step \[µs\].
         dt_us: f64,
-        /// The largest stable step [µs].
+        /// The largest stable step \[µs\].
         limit_us: f64,
         /// Which state of the system sets the limit.
         reason: String,
@@ -147,7 +147,7 @@ pub enum Error {
     /// The time integration produced a non-finite value.
     #[error("the time integration diverged at t = {time_ms:.4} ms ({what} is not finite)")]
     Diverged {
-        /// Time since the start of the defect [ms].
+        /// Time since the start of the defect \[ms\].
         time_ms: f64,
         /// Which quantity became non-finite.
         what: String,
@@ -199,11 +199,11 @@ pub enum Error {
     FitInaccurate {
         /// Order of the fit.
         order: usize,
-        /// Largest magnitude error over the band [dB].
+        /// Largest magnitude error over the band \[dB\].
         max_error_db: f64,
-        /// Where it occurs [Hz].
+        /// Where it occurs \[Hz\].
         frequency_hz: f64,
-        /// The tolerance [dB].
+        /// The tolerance \[dB\].
         tolerance_db: f64,
     },
     /// A wheel cross-section outline is not a usable polygon (too few vertices, a zero-length
@@ -223,9 +223,9 @@ pub enum Error {
         first_edge: usize,
         /// Index of the second edge.
         second_edge: usize,
-        /// Radius of the intersection [mm].
+        /// Radius of the intersection \[mm\].
         r_mm: f64,
-        /// Axial position of the intersection [mm].
+        /// Axial position of the intersection \[mm\].
         z_mm: f64,
     },
     /// A finite element is inverted or degenerate.
@@ -237,11 +237,11 @@ pub enum Error {
     NonPositiveJacobian {
         /// Index of the element in the mesh.
         element: usize,
-        /// Determinant of the (r, z) Jacobian at the integration point [m²].
+        /// Determinant of the (r, z) Jacobian at the integration point \[m²\].
         jacobian: f64,
-        /// Radius of the integration point [mm].
+        /// Radius of the integration point \[mm\].
         r_mm: f64,
-        /// Axial position of the integration point [mm].
+        /// Axial position of the integration point \[mm\].
         z_mm: f64,
     },
     /// No wheel mode lies below the requested frequency limit.
@@ -250,9 +250,9 @@ pub enum Error {
          the modal basis would be empty"
     )]
     FrequencyLimitBelowFirstMode {
-        /// The requested limit [Hz].
+        /// The requested limit \[Hz\].
         limit_hz: f64,
-        /// Natural frequency of the lowest mode over all computed orders [Hz].
+        /// Natural frequency of the lowest mode over all computed orders \[Hz\].
         first_mode_hz: f64,
     },
     /// Wheel modal data (JSON) cannot be used.
@@ -273,11 +273,11 @@ pub enum Error {
          {period_ms:.3} ms (one wheel revolution); a line spectrum needs a whole period"
     )]
     RecordTooShort {
-        /// Length of the record [ms].
+        /// Length of the record \[ms\].
         record_ms: f64,
         /// Samples in the record.
         samples: usize,
-        /// The period [ms].
+        /// The period \[ms\].
         period_ms: f64,
     },
     /// A frequency band reaches above the frequency up to which a spectrum is complete.
@@ -287,11 +287,11 @@ pub enum Error {
          limit a derived spectrum was computed to); use a shorter time step or lower bands"
     )]
     BandNotResolved {
-        /// Nominal mid-band frequency of the band [Hz].
+        /// Nominal mid-band frequency of the band \[Hz\].
         band_hz: f64,
-        /// Its upper edge [Hz].
+        /// Its upper edge \[Hz\].
         upper_edge_hz: f64,
-        /// The frequency up to which the spectrum is complete [Hz].
+        /// The frequency up to which the spectrum is complete \[Hz\].
         limit_hz: f64,
     },
     /// A user time step too coarse for the spectra asked: a history sampled at 1/h holds
@@ -303,13 +303,13 @@ pub enum Error {
          [spectra] max_band_hz below {band_hz} Hz"
     )]
     TimeStepTooCoarseForBands {
-        /// The step asked for [µs].
+        /// The step asked for \[µs\].
         time_step_us: f64,
-        /// Nominal frequency of the highest band [Hz].
+        /// Nominal frequency of the highest band \[Hz\].
         band_hz: f64,
-        /// Its upper edge [Hz].
+        /// Its upper edge \[Hz\].
         upper_edge_hz: f64,
-        /// The largest step that resolves it, 1/(2 f_upper) [µs].
+        /// The largest step that resolves it, 1/(2 f_upper) \[µs\].
         largest_step_us: f64,
     },
     /// A numerical kernel from a dependency failed (an eigenvalue solver that did not converge).
@@ -326,9 +326,9 @@ pub enum Error {
         defect: usize,
         /// One-based index of the `[[defect.also]]` entry, when the name is on one.
         also: Option<usize>,
-        /// Length of the name [characters].
+        /// Length of the name \[characters\].
         length: usize,
-        /// The largest length allowed [characters].
+        /// The largest length allowed \[characters\].
         limit: usize,
     },
     /// A scenario lists more entries of a table than it may.
@@ -373,21 +373,21 @@ pub enum Error {
     TooMuchWork {
         /// RK4 steps the run would take (a count in f64: it may exceed every integer type).
         steps: f64,
-        /// The most steps allowed ([simulation] max_steps).
+        /// The most steps allowed (`[simulation] max_steps`).
         limit: u64,
         /// The speed [km/h].
         speed_kmh: f64,
-        /// The step [µs].
+        /// The step \[µs\].
         step_us: f64,
         /// Whether the step is the automatic one (set by the stiffest part of the system).
         automatic_step: bool,
-        /// One wheel revolution [ms].
+        /// One wheel revolution \[ms\].
         revolution_ms: f64,
         /// Revolutions integrated at most.
         revolutions: usize,
         /// States advanced at each step.
         states: usize,
-        /// Memory of the history kept, one revolution at a time [MB]; 0 without one.
+        /// Memory of the history kept, one revolution at a time \[MB\]; 0 without one.
         history_mb: f64,
     },
     /// A radiating boundary (the outline of a section, the meridian of a body of revolution)
@@ -403,7 +403,7 @@ pub enum Error {
         "boundary elements at {frequency_hz} Hz ({elements} elements): the solution is not finite"
     )]
     BoundaryElementSolve {
-        /// The frequency [Hz].
+        /// The frequency \[Hz\].
         frequency_hz: f64,
         /// Elements in the mesh.
         elements: usize,

@@ -58,13 +58,13 @@ pub struct HybridCase {
     pub label: String,
     /// The defects around the wheel.
     pub trajectory: WheelTrajectory,
-    /// Static wheel load W [N].
+    /// Static wheel load W \[N\].
     pub static_load: f64,
     /// Train speed V [m/s].
     pub speed: f64,
     /// Revolutions of each run; [`HybridCase::PERIODIC`] unless a scenario says otherwise.
     pub revolutions: Revolutions,
-    /// The RK4 step of both runs [s]; `None` for the automatic step.
+    /// The RK4 step of both runs \[s\]; `None` for the automatic step.
     pub time_step: Option<f64>,
     /// Most RK4 steps of each run.
     pub max_steps: u64,
@@ -108,12 +108,12 @@ impl HybridBand {
         self.two_mass.level_db(Reference::Velocity)
     }
 
-    /// Error of the hybrid method, direct − hybrid [dB] (Fig. 17).
+    /// Error of the hybrid method, direct − hybrid \[dB\] (Fig. 17).
     pub fn error_db(&self) -> f64 {
         self.direct_db() - self.hybrid_db()
     }
 
-    /// Correction the hybrid method applies, hybrid − two-mass [dB] (Fig. 16).
+    /// Correction the hybrid method applies, hybrid − two-mass \[dB\] (Fig. 16).
     pub fn correction_db(&self) -> f64 {
         self.hybrid_db() - self.two_mass_db()
     }
@@ -135,20 +135,20 @@ pub struct HybridComparison {
 /// The worst bands of a comparison over a frequency range (section 5.3 judges 25–5000 Hz).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HybridWorstBands {
-    /// Largest |direct − hybrid| [dB].
+    /// Largest |direct − hybrid| \[dB\].
     pub largest_error_db: f64,
-    /// Nominal frequency of its band [Hz].
+    /// Nominal frequency of its band \[Hz\].
     pub largest_error_band_hz: f64,
-    /// Largest correction hybrid − simple wheel [dB].
+    /// Largest correction hybrid − simple wheel \[dB\].
     pub largest_correction_db: f64,
-    /// Nominal frequency of its band [Hz].
+    /// Nominal frequency of its band \[Hz\].
     pub largest_correction_band_hz: f64,
     /// Most revolutions either run integrated.
     pub revolutions: usize,
 }
 
 impl HybridComparison {
-    /// The worst bands with nominal frequencies in `[low, high]` [Hz] that hold a harmonic;
+    /// The worst bands with nominal frequencies in `[low, high]` \[Hz\] that hold a harmonic;
     /// `None` when none does.
     pub fn worst_bands(&self, low_hz: f64, high_hz: f64) -> Option<HybridWorstBands> {
         let in_range = self.bands.iter().filter(|b| {

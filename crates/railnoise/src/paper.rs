@@ -14,10 +14,10 @@ use crate::track::{BeamTheory, Foundation, RationalReceptance, TrackParameters};
 use crate::units::{KMH, KN, MM};
 use crate::wheel::LumpedWheel;
 
-/// Wheel (rolling) radius r [m], section 4.3: the UIC 920 mm freight wheel.
+/// Wheel (rolling) radius r \[m\], section 4.3: the UIC 920 mm freight wheel.
 pub const WHEEL_RADIUS: f64 = 0.46;
 
-/// Static wheel load W [N], section 4.3 (also 25 and 50 kN in Figs. 17 and 23).
+/// Static wheel load W \[N\], section 4.3 (also 25 and 50 kN in Figs. 17 and 23).
 pub const STATIC_LOAD: f64 = 100e3;
 
 /// Hertz constant C_H [N/m^1.5], section 4.3.
@@ -29,7 +29,7 @@ pub const FIG6_NUMERATOR: [f64; 4] = [3.28e-6, 1.87e-2, 23.6, 3.97e4];
 /// Denominator a₁ … a₄ of eq. (7), Fig. 6 caption (monic, the leading 1 omitted).
 pub const FIG6_DENOMINATOR: [f64; 4] = [1.77e3, 1.26e7, 7.87e9, 3.93e12];
 
-/// The two-mass wheel of Fig. 7: M_w [kg], m_w [kg], k_w [N/m] and the damping ratio ζ of
+/// The two-mass wheel of Fig. 7: M_w \[kg\], m_w \[kg\], k_w [N/m] and the damping ratio ζ of
 /// c_w = 2ζ√(k_w M_w).
 pub const FIG7_WHEEL: TwoMassWheel = TwoMassWheel {
     unsprung_mass: 600.0,
@@ -38,7 +38,7 @@ pub const FIG7_WHEEL: TwoMassWheel = TwoMassWheel {
     damping_ratio: 0.025,
 };
 
-/// The three-mass wheel of Fig. 15 as the chain M_w1 – k_w1 – M_w2 – k_w2 – m_w: masses [kg],
+/// The three-mass wheel of Fig. 15 as the chain M_w1 – k_w1 – M_w2 – k_w2 – m_w: masses \[kg\],
 /// stiffnesses [N/m] and dampings [N·s/m], top to contact (topology in `docs/model.md`).
 pub const FIG15_WHEEL: ([f64; 3], [f64; 2], [f64; 2]) =
     ([400.0, 200.0, 3.0], [15e9, 5.92e9], [0.245e3, 54.4e3]);
@@ -46,9 +46,9 @@ pub const FIG15_WHEEL: ([f64; 3], [f64; 2], [f64; 2]) =
 /// The parameters of Fig. 7's two-mass wheel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoMassWheel {
-    /// Unsprung mass M_w, carrying the static load [kg].
+    /// Unsprung mass M_w, carrying the static load \[kg\].
     pub unsprung_mass: f64,
-    /// Contact mass m_w [kg].
+    /// Contact mass m_w \[kg\].
     pub contact_mass: f64,
     /// Stiffness k_w between them [N/m].
     pub stiffness: f64,
@@ -79,7 +79,7 @@ pub const TABLE_1: TrackParameters = TrackParameters {
 /// The speed of the reference case and of Figs. 10(b), 16 and 20 [m/s]: 80 km/h.
 pub const REFERENCE_SPEED: f64 = 80.0 * KMH;
 
-/// The four flats of Fig. 13, as (kind, depth [m], length [m]): rounded flats of 2 mm / 121 mm
+/// The four flats of Fig. 13, as (kind, depth \[m\], length \[m\]): rounded flats of 2 mm / 121 mm
 /// and 1 mm / 85.8 mm (section 4.3, Appendix A), new flats of 2 mm / 86 mm and 1 mm (length
 /// √(8rd) = 60.7 mm).
 pub fn fig13_flats() -> Vec<Defect> {

@@ -17,7 +17,7 @@ pub struct Figure {
 
 /// Something drawn the same way on any plotters backend, so that its SVG and PNG agree.
 pub trait Drawing {
-    /// Width and height [px].
+    /// Width and height \[px\].
     fn size(&self) -> (u32, u32);
     /// Draws onto the whole of `root`.
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>;

@@ -17,10 +17,10 @@ pub const BANDS: usize = 24;
 /// Number of octave bands handed to propagation, 63 Hz … 8 kHz (Annex II 2.3.1).
 pub const OCTAVES: usize = 8;
 
-/// A level per one-third-octave band, 50 Hz … 10 kHz [dB].
+/// A level per one-third-octave band, 50 Hz … 10 kHz \[dB\].
 pub type BandLevels = [f64; BANDS];
 
-/// The nominal mid-band frequencies of the 24 bands [Hz], as the directive labels its rows.
+/// The nominal mid-band frequencies of the 24 bands \[Hz\], as the directive labels its rows.
 /// The wavelength read for band i at speed V is V / f_i with these nominal values, and the
 /// vertical directivity (eq. 2.3.16) is evaluated at them: with the exact base-10 centres
 /// (10^{k/10} Hz) the reference program's workbook is missed by up to 0.04 dB.
@@ -29,7 +29,7 @@ pub const FREQUENCIES_HZ: BandLevels = [
     1250.0, 1600.0, 2000.0, 2500.0, 3150.0, 4000.0, 5000.0, 6300.0, 8000.0, 10_000.0,
 ];
 
-/// The nominal octave mid-band frequencies [Hz]; octave k holds the one-third-octave bands
+/// The nominal octave mid-band frequencies \[Hz\]; octave k holds the one-third-octave bands
 /// 3k, 3k + 1 and 3k + 2.
 pub const OCTAVE_FREQUENCIES_HZ: [f64; OCTAVES] =
     [63.0, 125.0, 250.0, 500.0, 1000.0, 2000.0, 4000.0, 8000.0];
@@ -47,7 +47,7 @@ pub(crate) fn level(energy: f64) -> f64 {
     10.0 * energy.log10()
 }
 
-/// The energy sum 10 log₁₀ Σ 10^{L_i/10} of levels [dB]; −∞ for none.
+/// The energy sum 10 log₁₀ Σ 10^{L_i/10} of levels \[dB\]; −∞ for none.
 pub fn energy_sum(levels_db: &[f64]) -> f64 {
     level(levels_db.iter().map(|&l| energy(l)).sum())
 }
@@ -70,7 +70,7 @@ pub(crate) fn band_sum(a: &BandLevels, b: &BandLevels) -> BandLevels {
 }
 
 /// The octave levels of a one-third-octave spectrum: each octave the energy sum of its three
-/// bands (Annex II 2.3.1, "energetically adding each pertaining 1/3 octave band") [dB].
+/// bands (Annex II 2.3.1, "energetically adding each pertaining 1/3 octave band") \[dB\].
 pub fn octave_levels(third_octaves: &BandLevels) -> [f64; OCTAVES] {
     std::array::from_fn(|k| energy_sum(&third_octaves[3 * k..3 * k + 3]))
 }
@@ -111,19 +111,19 @@ impl WavelengthTable {
         }
     }
 
-    /// The nominal wavelengths [m], decreasing.
+    /// The nominal wavelengths \[m\], decreasing.
     pub fn wavelengths(&self) -> &[f64] {
         &self.wavelengths
     }
 
-    /// The levels [dB], in the order of [`WavelengthTable::wavelengths`].
+    /// The levels \[dB\], in the order of [`WavelengthTable::wavelengths`].
     pub fn levels_db(&self) -> &[f64] {
         &self.levels_db
     }
 
     /// The level at the wavelength V / f_i of each frequency band at a speed V [m/s] (the
     /// directive's λ = V/f with V in m/s, as corrected in 2018): linear in λ between the
-    /// table's nominal wavelengths, the end values held beyond them [dB].
+    /// table's nominal wavelengths, the end values held beyond them \[dB\].
     pub fn at_speed(&self, speed: f64) -> BandLevels {
         let n = self.wavelengths.len();
         let mut out = [0.0; BANDS];
@@ -159,7 +159,7 @@ fn shared_slice<S: serde::Serializer>(
 }
 
 /// The nominal label of the one-third-octave wavelength band whose exact centre is `exact`
-/// [m]: the R10 preferred number (1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8) × 10ⁿ mm of band
+/// \[m\]: the R10 preferred number (1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3, 8) × 10ⁿ mm of band
 /// j = 10 log₁₀(λ / 1 mm).
 pub fn nominal_wavelength(exact: f64) -> f64 {
     const MANTISSAS: [f64; 10] = [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0];

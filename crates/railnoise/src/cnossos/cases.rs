@@ -41,11 +41,11 @@ pub const RESULT_COLUMNS: [&str; 9] = [
     "lw_63", "lw_125", "lw_250", "lw_500", "lw_1000", "lw_2000", "lw_4000", "lw_8000", "lw_total",
 ];
 
-/// The reference time T_ref of the idling term (eq. 2.3.4) in the workbook, 12 h [s]. The
+/// The reference time T_ref of the idling term (eq. 2.3.4) in the workbook, 12 h \[s\]. The
 /// workbook fixes only the product T_ref L = 1200 h m; a case gives T_idle.
 pub const WORKBOOK_REFERENCE_TIME: f64 = 12.0 * 3600.0;
 
-/// The section length L of the idling term (eq. 2.3.4) in the workbook, 100 m [m].
+/// The section length L of the idling term (eq. 2.3.4) in the workbook, 100 m \[m\].
 pub const WORKBOOK_SECTION_LENGTH: f64 = 100.0;
 
 /// One case: its fields as written, and the vehicle, track, operation and receiver angles

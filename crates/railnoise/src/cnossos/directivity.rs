@@ -16,12 +16,12 @@ pub enum VerticalDirectivity {
     InForce,
 }
 
-/// The angles from the source line to a receiver (Annex II Figure 2.3.b) [rad].
+/// The angles from the source line to a receiver (Annex II Figure 2.3.b) \[rad\].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Angles {
-    /// Horizontal angle φ from the direction of travel: π/2 is broadside [rad].
+    /// Horizontal angle φ from the direction of travel: π/2 is broadside \[rad\].
     pub horizontal: f64,
-    /// Vertical angle ψ above the horizontal plane through the source, negative below [rad].
+    /// Vertical angle ψ above the horizontal plane through the source, negative below \[rad\].
     pub vertical: f64,
 }
 
@@ -33,7 +33,7 @@ impl Angles {
     };
 }
 
-/// The horizontal directivity ΔL_W,dir,hor = 10 log₁₀(0.01 + 0.99 sin² φ) (eq. 2.3.15) [dB],
+/// The horizontal directivity ΔL_W,dir,hor = 10 log₁₀(0.01 + 0.99 sin² φ) (eq. 2.3.15) \[dB\],
 /// the same in every band: a dipole, 0 dB broadside and −20 dB along the track. The directive
 /// gives it for rolling, impact, squeal, braking, fans and aerodynamic noise; it is applied
 /// to every source, traction included, as the reference program does (its workbook is
@@ -42,7 +42,7 @@ pub fn horizontal(phi: f64) -> f64 {
     10.0 * (0.01 + 0.99 * phi.sin().powi(2)).log10()
 }
 
-/// The vertical directivity of source A (eq. 2.3.16) per band [dB]:
+/// The vertical directivity of source A (eq. 2.3.16) per band \[dB\]:
 /// (40/3) [(2/3) sin 2ψ − sin ψ] log₁₀[(f + 600 Hz)/200 Hz], at the nominal band
 /// frequencies, in the chosen edition.
 pub fn vertical_source_a(psi: f64, edition: VerticalDirectivity) -> BandLevels {
@@ -57,7 +57,7 @@ pub fn vertical_source_a(psi: f64, edition: VerticalDirectivity) -> BandLevels {
     })
 }
 
-/// The vertical directivity of the aerodynamic noise at source B (eq. 2.3.17) [dB]:
+/// The vertical directivity of the aerodynamic noise at source B (eq. 2.3.17) \[dB\]:
 /// 10 log₁₀(cos² ψ) below the source (ψ < 0), 0 above. Every other source at B is
 /// omnidirectional in the vertical plane.
 pub fn vertical_aerodynamic_b(psi: f64) -> f64 {

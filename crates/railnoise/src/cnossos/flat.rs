@@ -39,7 +39,7 @@ const NO_ROUGHNESS_DB: f64 = -300.0;
 /// A flat's equivalent roughness on the CNOSSOS-EU grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FlatImpact {
-    /// Exact band-centre wavelengths, 1000 mm … 0.8 mm [m].
+    /// Exact band-centre wavelengths, 1000 mm … 0.8 mm \[m\].
     pub wavelengths: Vec<f64>,
     /// R_eq per band [dB re 1 µm]; −∞ where no harmonic of the revolution falls, or where the
     /// run does not resolve the band.
@@ -51,7 +51,7 @@ pub struct FlatImpact {
 }
 
 impl FlatImpact {
-    /// The flat of a run at speed V [m/s] on a wheel of radius r [m], from the line spectrum
+    /// The flat of a run at speed V [m/s] on a wheel of radius r \[m\], from the line spectrum
     /// of its equivalent roughness over one revolution.
     ///
     /// # Errors
@@ -113,7 +113,7 @@ pub struct FlatVehicle {
 /// with `flats` flats of `impact` on its wheels.
 ///
 /// # Errors
-/// Those of [`vehicle_power`].
+/// Those of [`vehicle_power`](crate::cnossos::vehicle_power).
 pub fn vehicle_with_flats(
     vehicle: &Vehicle,
     track: &Track,

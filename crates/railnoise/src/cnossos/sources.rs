@@ -50,9 +50,9 @@ pub struct Vehicle {
     pub axles: u32,
     /// Wheel roughness L_r,VEH per wavelength band (Table G-1) [dB re 1 µm].
     pub wheel_roughness: WavelengthTable,
-    /// Contact filter A3 per wavelength band (Table G-2) [dB].
+    /// Contact filter A3 per wavelength band (Table G-2) \[dB\].
     pub contact_filter: WavelengthTable,
-    /// Vehicle transfer L_H,VEH (Table G-3) [dB].
+    /// Vehicle transfer L_H,VEH (Table G-3) \[dB\].
     pub wheel_transfer: BandLevels,
     /// Superstructure transfer L_H,VEH,SUP (eq. 2.3.10; the directive's only row is 0 dB, for
     /// freight wagons); `None` for no superstructure term.
@@ -72,7 +72,7 @@ pub struct Vehicle {
 pub enum Bridge {
     /// No bridge.
     None,
-    /// C_bridge [dB], added to the rolling noise in every band (2015 text: 1 dB for concrete
+    /// C_bridge \[dB\], added to the rolling noise in every band (2015 text: 1 dB for concrete
     /// or masonry, 4 dB for steel with ballast; the workbook gives it per case).
     Constant(f64),
     /// L_H,BRIDGE (Table G-7 of the text in force): L_W,0,bridge = L_R,TOT + L_H,BRIDGE +
@@ -94,17 +94,17 @@ pub struct Impact {
 pub struct Track {
     /// Rail roughness L_r,TR per wavelength band (Table G-1) [dB re 1 µm].
     pub rail_roughness: WavelengthTable,
-    /// Track transfer L_H,TR (Table G-3) [dB].
+    /// Track transfer L_H,TR (Table G-3) \[dB\].
     pub track_transfer: BandLevels,
     /// Impact noise, `None` on continuously welded track.
     pub impact: Option<Impact>,
     /// Bridge noise.
     pub bridge: Bridge,
-    /// Curve-squeal excess added to rolling noise in every band [dB] ([`squeal_excess_db`]).
+    /// Curve-squeal excess added to rolling noise in every band \[dB\] ([`squeal_excess_db`]).
     pub squeal_db: f64,
 }
 
-/// The curve-squeal excess of the text in force [dB] (Annex II 2.3.2 as amended by (EU)
+/// The curve-squeal excess of the text in force \[dB\] (Annex II 2.3.2 as amended by (EU)
 /// 2021/1226, as read by the reference implementations consulted, docs/cnossos.md): for
 /// trains 8 dB on curves of radius R ≤ 300 m and 5 dB for 300 m < R ≤ 500 m; for trams 5 dB
 /// for R ≤ 200 m; none otherwise. A radius that is not positive is refused.
@@ -136,11 +136,11 @@ pub enum Operation {
     /// Standing with its engines idling for T_idle within T_ref on a section of length L:
     /// 10 log₁₀(T_idle / (T_ref L)) (eq. 2.3.4); only traction noise.
     Idling {
-        /// Idling time T_idle [s].
+        /// Idling time T_idle \[s\].
         idling_time: f64,
-        /// Reference time T_ref [s].
+        /// Reference time T_ref \[s\].
         reference_time: f64,
-        /// Length of the section L [m].
+        /// Length of the section L \[m\].
         section_length: f64,
     },
 }

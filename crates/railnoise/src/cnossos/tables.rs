@@ -99,7 +99,7 @@ pub enum WheelType {
 }
 
 impl WheelType {
-    /// L_H,VEH per band [dB] (Table G-3, in force).
+    /// L_H,VEH per band \[dB\] (Table G-3, in force).
     pub fn transfer(self) -> BandLevels {
         let column = match self {
             WheelType::Diameter920 => "LH_VEH_wheel_D920mm_dB",
@@ -130,7 +130,7 @@ pub enum ContactFilterA3 {
 }
 
 impl ContactFilterA3 {
-    /// The column, 2000 mm … 0.8 mm [dB].
+    /// The column, 2000 mm … 0.8 mm \[dB\].
     pub fn table(self) -> WavelengthTable {
         let column = match self {
             ContactFilterA3::Load50kNWheel360mm => "A3_load50kN_D360mm_dB",
@@ -155,7 +155,7 @@ pub enum BridgeType {
 }
 
 impl BridgeType {
-    /// L_H,BRIDGE per band [dB].
+    /// L_H,BRIDGE per band \[dB\].
     pub fn transfer(self) -> BandLevels {
         let column = match self {
             BridgeType::Plus10dBA => "LH_BRIDGE_concrete_or_masonry_dB",

@@ -42,10 +42,10 @@ use crate::units::{KN, MM};
 /// 0.8 mm; its first line names its source (NoiseModelling, commit 35d2da1b).
 pub const CONTACT_FILTER_A3_CSV: &str = include_str!("../../data/cnossos_contact_filter_A3.csv");
 
-/// Wheel load of the A3 column the CNOSSOS filter is scaled from, 50 kN [N].
+/// Wheel load of the A3 column the CNOSSOS filter is scaled from, 50 kN \[N\].
 pub const CNOSSOS_REFERENCE_LOAD: f64 = 50.0 * KN;
 
-/// Wheel radius of the A3 column the CNOSSOS filter is scaled from, 920 mm / 2 [m].
+/// Wheel radius of the A3 column the CNOSSOS filter is scaled from, 920 mm / 2 \[m\].
 pub const CNOSSOS_REFERENCE_WHEEL_RADIUS: f64 = 460.0 * MM;
 
 /// Gauss points per band of the analytic filter's average. The integrand is smooth (the
@@ -57,15 +57,15 @@ const ANALYTIC_POINTS: usize = 16;
 /// CNOSSOS table's reference case on the same rail.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ContactPatch {
-    /// Semi-axis a of the Hertz ellipse along the rail [m].
+    /// Semi-axis a of the Hertz ellipse along the rail \[m\].
     pub half_length: f64,
     /// The same for [`CNOSSOS_REFERENCE_LOAD`] on a wheel of [`CNOSSOS_REFERENCE_WHEEL_RADIUS`]
-    /// with the geometry's tread, rail and steel [m].
+    /// with the geometry's tread, rail and steel \[m\].
     pub reference_half_length: f64,
 }
 
 impl ContactPatch {
-    /// The patch of a wheel load W [N] on a contact geometry. The semi-axis is always that of
+    /// The patch of a wheel load W \[N\] on a contact geometry. The semi-axis is always that of
     /// Hertz's ellipse, whatever the geometry's [`crate::contact::HertzMethod`]: the circle of
     /// equal area grows with the wheel radius as R^{1/6}, the ellipse's axis along the rail
     /// nearly as R^{2/3}, and only the latter reproduces the table's 360 mm column (the circle
@@ -105,7 +105,7 @@ pub enum ContactFilter {
 }
 
 impl ContactFilter {
-    /// The filter at one wavelength λ [m] [dB].
+    /// The filter at one wavelength λ \[m\] \[dB\].
     pub fn at_wavelength_db(self, patch: &ContactPatch, wavelength: f64) -> f64 {
         match self {
             ContactFilter::Cnossos => {
@@ -120,7 +120,7 @@ impl ContactFilter {
     }
 
     /// The filter of the band of spatial frequencies 1/λ from `lowest` to `highest` [1/m]
-    /// [dB]: at the centre wavelength 1/√(lowest · highest) for the table, averaged over the
+    /// \[dB\]: at the centre wavelength 1/√(lowest · highest) for the table, averaged over the
     /// band for the analytic filter.
     pub fn band_db(self, patch: &ContactPatch, lowest: f64, highest: f64) -> f64 {
         match self {
@@ -141,7 +141,7 @@ impl ContactFilter {
         }
     }
 
-    /// The filter in each frequency band at a speed V [m/s] [dB]: the band [f_l, f_u] is the
+    /// The filter in each frequency band at a speed V [m/s] \[dB\]: the band [f_l, f_u] is the
     /// band of spatial frequencies [f_l/V, f_u/V].
     pub fn frequency_bands_db(self, patch: &ContactPatch, speed: f64, bands: &[Band]) -> Vec<f64> {
         bands

@@ -36,7 +36,7 @@ impl HertzContact {
         Ok(HertzContact { constant })
     }
 
-    /// Contact force [N] at compression δ [m], eq. (8c).
+    /// Contact force \[N\] at compression δ \[m\], eq. (8c).
     #[inline]
     pub fn force(&self, compression: f64) -> f64 {
         if compression > 0.0 {
@@ -46,13 +46,13 @@ impl HertzContact {
         }
     }
 
-    /// Static compression (W/C_H)^{2/3} [m] under a load W [N].
+    /// Static compression (W/C_H)^{2/3} \[m\] under a load W \[N\].
     pub fn static_compression(&self, load: f64) -> f64 {
         (load / self.constant).powf(2.0 / 3.0)
     }
 
-    /// Length along the rail of the contact patch under a load W [N], 2a [m], for steel of
-    /// Young's modulus E [Pa] and Poisson's ratio ν.
+    /// Length along the rail of the contact patch under a load W \[N\], 2a \[m\], for steel of
+    /// Young's modulus E \[Pa\] and Poisson's ratio ν.
     ///
     /// Of the equivalent circular contact of C_H = (4/3) E* √R_e (Johnson, eq. 4.33) with
     /// E* = E / (2(1 − ν²)): R_e = (3 C_H / 4E*)², δ = (W/C_H)^{2/3} and a = √(R_e δ). The
@@ -65,12 +65,12 @@ impl HertzContact {
         2.0 * (radius * self.static_compression(load.max(0.0))).sqrt()
     }
 
-    /// Tangent stiffness df/dδ = (3/2) C_H^{2/3} f^{1/3} [N/m] at a contact force f [N].
+    /// Tangent stiffness df/dδ = (3/2) C_H^{2/3} f^{1/3} [N/m] at a contact force f \[N\].
     pub fn stiffness_at(&self, force: f64) -> f64 {
         1.5 * self.constant.powf(2.0 / 3.0) * force.max(0.0).cbrt()
     }
 
-    /// The contact spring linearised at the static load W [N]: k_H = (3/2) C_H^{2/3} W^{1/3}
+    /// The contact spring linearised at the static load W \[N\]: k_H = (3/2) C_H^{2/3} W^{1/3}
     /// [N/m], whose receptance α^C = 1/k_H enters eq. (9).
     ///
     /// # Errors
@@ -99,13 +99,13 @@ pub enum HertzMethod {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactGeometry {
-    /// Wheel rolling radius [m].
+    /// Wheel rolling radius \[m\].
     pub wheel_radius: f64,
-    /// Transverse radius of the wheel tread [m]; infinite for a conical or cylindrical tread.
+    /// Transverse radius of the wheel tread \[m\]; infinite for a conical or cylindrical tread.
     pub wheel_transverse_radius: f64,
-    /// Transverse radius of the railhead crown [m]. 0.3 m: the crown radius of UIC 60 rail.
+    /// Transverse radius of the railhead crown \[m\]. 0.3 m: the crown radius of UIC 60 rail.
     pub rail_head_transverse_radius: f64,
-    /// Young's modulus of wheel and rail steel [Pa]. 210 GPa, as Table 1 for the rail.
+    /// Young's modulus of wheel and rail steel \[Pa\]. 210 GPa, as Table 1 for the rail.
     pub youngs_modulus: f64,
     /// Poisson's ratio of wheel and rail steel [-]. 0.3 for steel.
     pub poisson_ratio: f64,
@@ -154,8 +154,8 @@ impl ContactGeometry {
         HertzContact::new(constant)
     }
 
-    /// Semi-axes of Hertz's contact ellipse under a load W [N]: (along the rail, across it)
-    /// [m], whatever [`ContactGeometry::method`] says about C_H.
+    /// Semi-axes of Hertz's contact ellipse under a load W \[N\]: (along the rail, across it)
+    /// \[m\], whatever [`ContactGeometry::method`] says about C_H.
     ///
     /// With relative curvatures A ≤ B (the smaller along the major axis) and the eccentricity e
     /// of [`ContactGeometry::hertz_contact`], Johnson's eqs. (3.64)–(3.66) give
@@ -261,9 +261,9 @@ fn eccentricity(ratio: f64) -> f64 {
     0.5 * (low + high)
 }
 
-/// The semi-axis along the rail of the Hertz contact ellipse [m] of a wheel of rolling radius
-/// R [m] with a cylindrical tread on a railhead of crown radius R_rail [m] under a load W [N],
-/// both of steel (E [Pa], ν): [`ContactGeometry::semi_axes`]. For a fixed crown radius it
+/// The semi-axis along the rail of the Hertz contact ellipse \[m\] of a wheel of rolling radius
+/// R \[m\] with a cylindrical tread on a railhead of crown radius R_rail \[m\] under a load W \[N\],
+/// both of steel (E \[Pa\], ν): [`ContactGeometry::semi_axes`]. For a fixed crown radius it
 /// grows as W^{1/3} and, nearly, as R^{2/3}: the length that sets the contact filter (k a).
 ///
 /// # Errors

@@ -11,7 +11,7 @@
 use crate::contact::ContactGeometry;
 use crate::error::Result;
 
-/// Lateral contact stiffness [N/m] under the static `load` [N] for `geometry`'s ellipse and
+/// Lateral contact stiffness [N/m] under the static `load` \[N\] for `geometry`'s ellipse and
 /// steel: k = 4 G √(a_x a_y)/(2 − ν).
 ///
 /// # Errors

@@ -51,17 +51,17 @@ impl SampledProfile {
         SampledProfile::new(positions, depths)
     }
 
-    /// First and last sample position [m].
+    /// First and last sample position \[m\].
     pub fn span(&self) -> (f64, f64) {
         (self.positions[0], self.positions[self.positions.len() - 1])
     }
 
-    /// Largest indentation [m] (zero if the profile only rises above the surface).
+    /// Largest indentation \[m\] (zero if the profile only rises above the surface).
     pub fn deepest(&self) -> f64 {
         self.deepest
     }
 
-    /// Profile depth at z, linear between samples, zero outside [m].
+    /// Profile depth at z, linear between samples, zero outside \[m\].
     pub fn depth(&self, z: f64) -> f64 {
         let (first, last) = self.span();
         if z < first || z > last {
@@ -76,7 +76,7 @@ impl SampledProfile {
         self.depths[j - 1] * (1.0 - w) + self.depths[j] * w
     }
 
-    /// How far from the samples the envelope can be non-zero [m]: a wheel is lifted before it
+    /// How far from the samples the envelope can be non-zero \[m\]: a wheel is lifted before it
     /// reaches a raised part of the profile (negative depth).
     pub fn reach(&self, radius: f64) -> f64 {
         let lift = -self.highest;

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::units::{limit_error, require_positive, Unit};
 
-/// How far a new flat's given length may stray from √(8 r d) [relative].
+/// How far a new flat's given length may stray from √(8 r d) \[relative\].
 ///
 /// Flat lengths are measured to the nearest millimetre, and the paper quotes l = 86 mm for the
 /// 2 mm new flat where √(8 r d) = 85.8 mm; 5 % admits that rounding yet rejects a rounded flat
@@ -35,20 +35,20 @@ pub enum NewFlatForm {
 /// Appendix A.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParabolicFlat {
-    /// Depth d [m].
+    /// Depth d \[m\].
     pub depth: f64,
-    /// Length l of the trajectory (and of the flat) [m].
+    /// Length l of the trajectory (and of the flat) \[m\].
     pub length: f64,
-    /// Wheel radius r [m].
+    /// Wheel radius r \[m\].
     pub radius: f64,
 }
 
 /// The newly formed flat of eq. (1): a chord cut into the wheel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChordFlat {
-    /// Depth d [m].
+    /// Depth d \[m\].
     pub depth: f64,
-    /// Wheel radius r [m].
+    /// Wheel radius r \[m\].
     pub radius: f64,
 }
 
@@ -135,7 +135,7 @@ impl ParabolicFlat {
         })
     }
 
-    /// x₀(z₀) [m], eq. (4); zero outside 0 ≤ z₀ ≤ l.
+    /// x₀(z₀) \[m\], eq. (4); zero outside 0 ≤ z₀ ≤ l.
     pub fn trajectory(&self, z0: f64) -> f64 {
         let ParabolicFlat { depth, length, .. } = *self;
         if !(0.0..=length).contains(&z0) {
@@ -159,7 +159,7 @@ impl ParabolicFlat {
         }
     }
 
-    /// The profile depth x_p(z) [m] of Appendix A (eqs. A1–A5), zero outside 0 ≤ z ≤ l.
+    /// The profile depth x_p(z) \[m\] of Appendix A (eqs. A1–A5), zero outside 0 ≤ z ≤ l.
     ///
     /// Quadratic transitions a z² from each end meet the flat part d − (z − l/2)²/2r at z₁ with
     /// a continuous slope; for d = l²/8r the transitions vanish and this is eq. (3).
@@ -182,7 +182,7 @@ impl ParabolicFlat {
         }
     }
 
-    /// The transition coefficient a [1/m] and the junction z₁ [m], eqs. (A4) and (A5).
+    /// The transition coefficient a [1/m] and the junction z₁ \[m\], eqs. (A4) and (A5).
     ///
     /// From eq. (A5), d (2ar + 1) = a z₂², so a = d / (z₂² − 2rd); a new flat has z₁ = 0.
     pub fn transition(&self) -> (f64, f64) {
@@ -234,12 +234,12 @@ impl ChordFlat {
         2.0 * ((self.radius - self.depth) / self.radius).acos()
     }
 
-    /// Extent of the trajectory in z₀ = rθ [m]: r φ.
+    /// Extent of the trajectory in z₀ = rθ \[m\]: r φ.
     pub fn length(&self) -> f64 {
         self.radius * self.angle()
     }
 
-    /// x₀(z₀) [m], eq. (1) with θ = z₀/r; zero outside 0 ≤ θ ≤ φ.
+    /// x₀(z₀) \[m\], eq. (1) with θ = z₀/r; zero outside 0 ≤ θ ≤ φ.
     pub fn trajectory(&self, z0: f64) -> f64 {
         let phi = self.angle();
         let theta = z0 / self.radius;
@@ -264,7 +264,7 @@ impl ChordFlat {
     }
 
     /// The exact profile depth of the chord below the round wheel at arc length z from the
-    /// first corner [m]: r − (r − d)/cos α, α the angle from the flat's centre line.
+    /// first corner \[m\]: r − (r − d)/cos α, α the angle from the flat's centre line.
     pub fn profile(&self, z: f64) -> f64 {
         let phi = self.angle();
         let alpha = z / self.radius - 0.5 * phi;

@@ -71,7 +71,7 @@ impl Defect {
         }
     }
 
-    /// Largest depth of the defect [m].
+    /// Largest depth of the defect \[m\].
     pub fn depth(&self) -> f64 {
         match self {
             Defect::NewFlat(f) | Defect::RoundedFlat(f) => f.depth,
@@ -81,7 +81,7 @@ impl Defect {
         }
     }
 
-    /// First and last wheel-centre position where x₀ may be non-zero [m].
+    /// First and last wheel-centre position where x₀ may be non-zero \[m\].
     pub fn extent(&self) -> (f64, f64) {
         match self {
             Defect::NewFlat(f) | Defect::RoundedFlat(f) => (0.0, f.length),
@@ -91,7 +91,7 @@ impl Defect {
         }
     }
 
-    /// x₀ [m] and dx₀/dz₀ [-] at the wheel-centre position z₀.
+    /// x₀ \[m\] and dx₀/dz₀ [-] at the wheel-centre position z₀.
     #[inline]
     pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
         match self {
@@ -104,7 +104,7 @@ impl Defect {
         }
     }
 
-    /// The profile depth x_p(z) [m] (eqs. 3, 5, A1 or the samples).
+    /// The profile depth x_p(z) \[m\] (eqs. 3, 5, A1 or the samples).
     pub fn profile(&self, z: f64) -> f64 {
         match self {
             Defect::NewFlat(f) | Defect::RoundedFlat(f) => f.profile(z),
@@ -135,7 +135,7 @@ fn round_to(value: f64, digits: i32) -> f64 {
 /// A defect at its place around the wheel.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlacedDefect {
-    /// Distance around the tread from the start of the first defect to this one's [m].
+    /// Distance around the tread from the start of the first defect to this one's \[m\].
     pub position: f64,
     /// The defect.
     pub defect: Defect,
@@ -206,7 +206,7 @@ impl WheelTrajectory {
         Ok(trajectory)
     }
 
-    /// Wheel circumference 2πr [m].
+    /// Wheel circumference 2πr \[m\].
     pub fn circumference(&self) -> f64 {
         self.circumference
     }
@@ -225,7 +225,7 @@ impl WheelTrajectory {
             .join(" + ")
     }
 
-    /// x₀ [m] and dx₀/ds [-] at the rolled distance s (any s; the wheel repeats).
+    /// x₀ \[m\] and dx₀/ds [-] at the rolled distance s (any s; the wheel repeats).
     pub fn at(&self, s: f64) -> (f64, f64) {
         self.at_within_revolution(s.rem_euclid(self.circumference))
     }
@@ -289,7 +289,7 @@ impl WheelTrajectory {
         after - before
     }
 
-    /// Rolled distance at which the last defect ends, within the first revolution [m].
+    /// Rolled distance at which the last defect ends, within the first revolution \[m\].
     pub fn end_of_defects(&self) -> f64 {
         self.defects
             .iter()

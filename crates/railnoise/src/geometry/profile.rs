@@ -181,12 +181,12 @@ impl MeasuredProfile {
         &self.profile
     }
 
-    /// Largest |depth| over the samples [m], for the plausibility checks of a scenario.
+    /// Largest |depth| over the samples \[m\], for the plausibility checks of a scenario.
     pub fn largest_depth(&self) -> f64 {
         self.largest_depth
     }
 
-    /// Distance from the first sample to the last [m].
+    /// Distance from the first sample to the last \[m\].
     pub fn length(&self) -> f64 {
         let (first, last) = self.profile.span();
         last - first
@@ -197,7 +197,7 @@ impl MeasuredProfile {
         self.trajectory.at(z0)
     }
 
-    /// First and last position where the trajectory may be non-zero [m].
+    /// First and last position where the trajectory may be non-zero \[m\].
     pub fn extent(&self) -> (f64, f64) {
         (self.trajectory.start(), self.trajectory.end())
     }

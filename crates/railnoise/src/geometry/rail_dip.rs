@@ -11,17 +11,17 @@ const TABLE_POINTS: usize = 2001;
 /// A cosine dip in the railhead, x_p(z) = (d/2)(1 − cos 2πz/l), eq. (5).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RailDip {
-    /// Depth d [m].
+    /// Depth d \[m\].
     pub depth: f64,
-    /// Length l [m].
+    /// Length l \[m\].
     pub length: f64,
-    /// Wheel radius r [m].
+    /// Wheel radius r \[m\].
     pub radius: f64,
     table: TabulatedTrajectory,
 }
 
 impl RailDip {
-    /// The dip of Fig. 4 and reference [2]: d = 2.15 mm, l = 150 mm.
+    /// The dip of Fig. 4 and reference \[2\]: d = 2.15 mm, l = 150 mm.
     pub const NEWTON_CLARK: (f64, f64) = (2.15e-3, 0.150);
 
     /// A dip of depth d and length l under a wheel of radius r.
@@ -59,7 +59,7 @@ impl RailDip {
         })
     }
 
-    /// Profile depth x_p(z) [m], eq. (5); zero outside 0 ≤ z ≤ l.
+    /// Profile depth x_p(z) \[m\], eq. (5); zero outside 0 ≤ z ≤ l.
     pub fn profile(&self, z: f64) -> f64 {
         DipShape {
             depth: self.depth,
@@ -73,7 +73,7 @@ impl RailDip {
         self.table.at(z0)
     }
 
-    /// Extent of the trajectory [m]: first and last position where x₀ may be non-zero.
+    /// Extent of the trajectory \[m\]: first and last position where x₀ may be non-zero.
     pub fn extent(&self) -> (f64, f64) {
         (self.table.start(), self.table.end())
     }

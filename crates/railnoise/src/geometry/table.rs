@@ -15,7 +15,7 @@ pub struct TabulatedTrajectory {
 
 impl TabulatedTrajectory {
     /// Tabulates `value_and_slope(z0)` on `points` equally spaced positions from `start` to
-    /// `end` [m].
+    /// `end` \[m\].
     ///
     /// # Panics
     /// If fewer than two points are asked for or `end <= start` (programming errors).
@@ -41,12 +41,12 @@ impl TabulatedTrajectory {
         }
     }
 
-    /// First tabulated position [m].
+    /// First tabulated position \[m\].
     pub fn start(&self) -> f64 {
         self.start
     }
 
-    /// Last tabulated position [m].
+    /// Last tabulated position \[m\].
     pub fn end(&self) -> f64 {
         self.start + self.spacing * (self.values.len() - 1) as f64
     }

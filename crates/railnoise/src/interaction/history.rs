@@ -10,19 +10,19 @@ use crate::spectrum::SlopeJump;
 /// defect) to T − h, so that the record is one period for a discrete Fourier transform.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TimeHistory {
-    /// Time since the start of the defect [s].
+    /// Time since the start of the defect \[s\].
     pub time: Vec<f64>,
-    /// Contact force f [N].
+    /// Contact force f \[N\].
     pub contact_force: Vec<f64>,
-    /// Displacement of the wheel at the contact (the contact mass) [m], positive downwards.
+    /// Displacement of the wheel at the contact (the contact mass) \[m\], positive downwards.
     pub wheel_displacement: Vec<f64>,
     /// Velocity of the wheel at the contact [m/s], positive downwards.
     pub wheel_velocity: Vec<f64>,
-    /// Displacement of the rail at the contact [m], positive downwards.
+    /// Displacement of the rail at the contact \[m\], positive downwards.
     pub rail_displacement: Vec<f64>,
-    /// The defect input x₀ [m], positive for an indentation.
+    /// The defect input x₀ \[m\], positive for an indentation.
     pub trajectory: Vec<f64>,
-    /// Gap between wheel and rail [m]: −δ, positive when apart, negative in compression.
+    /// Gap between wheel and rail \[m\]: −δ, positive when apart, negative in compression.
     pub gap: Vec<f64>,
     /// The kinks of x₀ the revolution crossed (the ends and middle of a flat), with the slope
     /// jumps they make in x₀ and in the contact force, for spectra that are exact across them
@@ -34,7 +34,7 @@ pub struct TimeHistory {
 /// A kink of the input x₀ at a time of the history, and the jumps of the rates it makes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct InputKink {
-    /// Time of the kink [s].
+    /// Time of the kink \[s\].
     pub time: f64,
     /// Jump of ẋ₀ across it [m/s].
     pub trajectory_jump: f64,
@@ -128,7 +128,7 @@ impl TimeHistory {
         self.time.is_empty()
     }
 
-    /// The sampling interval [s] (zero with fewer than two samples).
+    /// The sampling interval \[s\] (zero with fewer than two samples).
     pub fn time_step(&self) -> f64 {
         if self.time.len() < 2 {
             0.0

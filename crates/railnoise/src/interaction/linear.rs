@@ -56,13 +56,13 @@ impl Receptances {
 /// The response of the linear interaction at the contact, spectra of fluctuations.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearResponse {
-    /// Contact force F [N].
+    /// Contact force F \[N\].
     pub force: LineSpectrum,
-    /// Wheel displacement at the contact X_W = −α^W F [m], positive downwards.
+    /// Wheel displacement at the contact X_W = −α^W F \[m\], positive downwards.
     pub wheel_displacement: LineSpectrum,
     /// Wheel velocity at the contact iω X_W [m/s], positive downwards.
     pub wheel_velocity: LineSpectrum,
-    /// Rail displacement at the contact X_R = α^R F [m], positive downwards.
+    /// Rail displacement at the contact X_R = α^R F \[m\], positive downwards.
     pub rail_displacement: LineSpectrum,
     /// Rail velocity at the contact iω X_R [m/s], positive downwards.
     pub rail_velocity: LineSpectrum,
@@ -82,7 +82,7 @@ impl LinearInteraction {
         })
     }
 
-    /// The interaction with the Hertz spring linearised at the static load W [N],
+    /// The interaction with the Hertz spring linearised at the static load W \[N\],
     /// k_H = (3/2) C_H^{2/3} W^{1/3}.
     ///
     /// # Errors
@@ -153,12 +153,12 @@ impl LinearInteraction {
         roughness.map_lines(|m, r| -r / sums[m])
     }
 
-    /// The response at the contact to a roughness spectrum [m], eq. (9).
+    /// The response at the contact to a roughness spectrum \[m\], eq. (9).
     pub fn response(&self, roughness: &LineSpectrum) -> LinearResponse {
         self.response_to_force(&self.force(roughness))
     }
 
-    /// The wheel and rail response at the contact to a contact-force spectrum [N].
+    /// The wheel and rail response at the contact to a contact-force spectrum \[N\].
     pub fn response_to_force(&self, force: &LineSpectrum) -> LinearResponse {
         let tau = std::f64::consts::TAU;
         let wheel_displacement =

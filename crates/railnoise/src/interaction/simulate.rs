@@ -43,7 +43,7 @@ pub enum Revolutions {
 /// Options of a time-domain run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulationOptions {
-    /// Integration step [s]; `None` for the automatic choice
+    /// Integration step \[s\]; `None` for the automatic choice
     /// ([`automatic_time_step`](crate::interaction::automatic_time_step)).
     pub time_step: Option<f64>,
     /// Revolutions to integrate.
@@ -51,7 +51,7 @@ pub struct SimulationOptions {
     /// Keep the time history (otherwise only the summary is built).
     pub record_history: bool,
     /// Without a history and for a single revolution, stop once the response has died away
-    /// after the last defect (see [`crate::interaction::settle`]); the summary is unchanged.
+    /// after the last defect (see `interaction::settle`); the summary is unchanged.
     pub stop_when_settled: bool,
     /// With a history and for a single revolution, stop once the response has died down to
     /// a linear free decay after the last defect, and give the rest of the revolution's
@@ -68,7 +68,7 @@ pub struct SimulationOptions {
     /// ends, so the history keeps its grid.
     #[serde(default)]
     pub long_decay_steps: bool,
-    /// Largest automatic step [s]: the spectra of a history resolve frequencies up to half
+    /// Largest automatic step \[s\]: the spectra of a history resolve frequencies up to half
     /// its sampling rate, so a run whose spectra are wanted up to f needs h ≤ 1/(2f) however
     /// soft the system. `None`: the automatic step alone. A user step is not changed.
     pub max_automatic_step: Option<f64>,
@@ -128,7 +128,7 @@ pub struct ImpactResponse {
     pub summary: ImpactSummary,
     /// Time history of the last revolution, if recorded.
     pub history: Option<TimeHistory>,
-    /// The step used [s].
+    /// The step used \[s\].
     pub time_step: f64,
     /// Revolutions integrated.
     pub revolutions: usize,
@@ -147,7 +147,7 @@ pub struct ImpactResponse {
 /// A coupled system prepared for runs at any speed and over any defects.
 ///
 /// What does not depend on the speed or the defects (the automatic step, the stability limit
-/// at the static load, the modal bound of [`crate::interaction::settle`]) is computed once,
+/// at the static load, the modal bound of `interaction::settle`) is computed once,
 /// so that a sweep pays for it once.
 #[derive(Debug, Clone)]
 pub struct Simulator {
@@ -194,7 +194,7 @@ impl Simulator {
         })
     }
 
-    /// The work of a run whose revolution lasts `period` [s]; with the automatic step, a
+    /// The work of a run whose revolution lasts `period` \[s\]; with the automatic step, a
     /// revolution takes the next [FFT-friendly](crate::interaction::fft_friendly_count) count
     /// of steps.
     pub fn work(&self, period: f64) -> WorkEstimate {

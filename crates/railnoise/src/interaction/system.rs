@@ -29,7 +29,7 @@ pub struct CoupledSystem {
     /// The contact spring and its force law: Hertz (eq. 8c) unless a linear spring is chosen
     /// with [`CoupledSystem::with_contact_law`].
     pub contact: ContactLaw,
-    /// Static wheel load W [N], applied to the top mass.
+    /// Static wheel load W \[N\], applied to the top mass.
     pub static_load: f64,
 }
 
@@ -73,7 +73,7 @@ impl CoupledSystem {
         Ok(self)
     }
 
-    /// Contact compression δ [m] under a contact force [N] (W/k for the linear law).
+    /// Contact compression δ \[m\] under a contact force \[N\] (W/k for the linear law).
     pub fn contact_compression(&self, force: f64) -> f64 {
         match self.contact {
             ContactLaw::Hertz(hertz) => hertz.static_compression(force),
@@ -81,7 +81,7 @@ impl CoupledSystem {
         }
     }
 
-    /// Tangent stiffness df/dδ of the contact spring [N/m] at a contact force [N].
+    /// Tangent stiffness df/dδ of the contact spring [N/m] at a contact force \[N\].
     pub fn contact_stiffness(&self, force: f64) -> f64 {
         match self.contact {
             ContactLaw::Hertz(hertz) => hertz.stiffness_at(force),
@@ -125,7 +125,7 @@ impl CoupledSystem {
         Ok(y)
     }
 
-    /// Jacobian of eq. (8) with the contact spring linearised at a contact force [N].
+    /// Jacobian of eq. (8) with the contact spring linearised at a contact force \[N\].
     ///
     /// The tangent stiffness of the Hertz law is k_H = (3/2) C_H^{2/3} f^{1/3}; at the static
     /// load this is the linear contact spring of eq. (9).
@@ -163,7 +163,7 @@ impl CoupledSystem {
         a
     }
 
-    /// Eigenvalues of the linearised system [rad/s] at a contact force [N].
+    /// Eigenvalues of the linearised system [rad/s] at a contact force \[N\].
     ///
     /// The matrix is balanced first (Osborne's diagonal scaling, as LAPACK's `gebal`): its entries
     /// span twelve orders of magnitude, and unbalanced the solver misplaces the slower modes.

@@ -29,7 +29,7 @@ pub struct SettledTail {
     pub start: usize,
     /// Samples N of the whole revolution.
     pub samples: usize,
-    /// The static load W [N].
+    /// The static load W \[N\].
     pub load: f64,
     /// Each mode's force amplitude aᵢ at the first sample of the tail [N] and its ratio zᵢ per
     /// step (the RK4 amplification, or a product of two for the second order). Modes come in
@@ -52,7 +52,7 @@ impl SettledTail {
         }
     }
 
-    /// The contact force f_k [N] at sample k ≥ [`SettledTail::start`].
+    /// The contact force f_k \[N\] at sample k ≥ [`SettledTail::start`].
     pub fn force(&self, k: usize) -> f64 {
         let steps = k.saturating_sub(self.start) as i32;
         let deviation: Complex64 = self.modes.iter().map(|(a, z)| a * z.powi(steps)).sum();
@@ -60,7 +60,7 @@ impl SettledTail {
     }
 
     /// The tail's part of line m of the revolution's discrete Fourier transform,
-    /// Σ_{k=k_s}^{N−1} f_k e^{−2πimk/N} [N].
+    /// Σ_{k=k_s}^{N−1} f_k e^{−2πimk/N} \[N\].
     pub fn force_dft(&self, m: usize) -> Complex64 {
         self.force_dft_from(m, 1, &self.decays())[0]
     }

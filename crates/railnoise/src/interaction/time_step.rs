@@ -32,11 +32,11 @@ pub const STEP_PER_INVERSE_OMEGA: f64 = 0.5;
 /// The largest stable step and what sets it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StabilityLimit {
-    /// Largest step [s] for which every mode is stable.
+    /// Largest step \[s\] for which every mode is stable.
     pub limit: f64,
     /// The eigenvalue [rad/s] that sets it.
     pub eigenvalue: Complex64,
-    /// The contact force [N] at which the system was linearised.
+    /// The contact force \[N\] at which the system was linearised.
     pub force: f64,
 }
 
@@ -69,7 +69,7 @@ impl StabilityLimit {
     }
 }
 
-/// The RK4 stability limit of the system linearised at a contact force [N].
+/// The RK4 stability limit of the system linearised at a contact force \[N\].
 ///
 /// # Errors
 /// [`Error::Numerical`] if the eigenvalues cannot be computed or a mode is unstable in itself.
@@ -93,7 +93,7 @@ pub fn stability_limit(system: &CoupledSystem, force: f64) -> Result<StabilityLi
     })
 }
 
-/// The automatic step [s]: [`STEP_PER_INVERSE_OMEGA`] / ω_max at the static load, the step
+/// The automatic step \[s\]: [`STEP_PER_INVERSE_OMEGA`] / ω_max at the static load, the step
 /// for a peak force to [`PEAK_FORCE_TOLERANCE`].
 ///
 /// # Errors

@@ -47,7 +47,7 @@ pub struct WorkEstimate {
 }
 
 impl WorkEstimate {
-    /// The work of `revolutions` revolutions of `period` [s] at a step of `step` [s].
+    /// The work of `revolutions` revolutions of `period` \[s\] at a step of `step` \[s\].
     pub fn new(
         period: f64,
         step: f64,
@@ -80,7 +80,7 @@ impl WorkEstimate {
     /// The steps of a revolution as a count, if the whole run is within `limit` steps.
     ///
     /// # Errors
-    /// [`Error::TooMuchWork`] above the limit; `speed` [m/s], `step` [s] and `automatic` (the
+    /// [`Error::TooMuchWork`] above the limit; `speed` [m/s], `step` \[s\] and `automatic` (the
     /// step was not the user's) say what drives it.
     pub fn within(&self, limit: u64, speed: f64, step: f64, automatic: bool) -> Result<usize> {
         let steps = self.steps();

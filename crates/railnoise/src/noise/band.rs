@@ -5,10 +5,10 @@ use serde::Serialize;
 
 use crate::spectrum::{a_weighting_db, level_db, Band, Reference};
 
-/// Sound power per component in one band [W].
+/// Sound power per component in one band \[W\].
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct BandPower {
-    /// Nominal band frequency [Hz].
+    /// Nominal band frequency \[Hz\].
     pub band_hz: f64,
     /// The wheel, whole surface motion.
     pub wheel: f64,
@@ -25,7 +25,7 @@ pub struct BandPower {
 }
 
 impl BandPower {
-    /// Wheel, rail and sleepers together [W] (the wheel's whole motion; the rail's two
+    /// Wheel, rail and sleepers together \[W\] (the wheel's whole motion; the rail's two
     /// directions radiate incoherently).
     pub fn total(&self) -> f64 {
         self.wheel + self.rail_vertical + self.rail_lateral + self.sleeper
@@ -60,9 +60,9 @@ impl BandPower {
 /// Power, force and velocities in one band for a roughness of band mean square R_b².
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct BandResponse {
-    /// Sound power per component [W].
+    /// Sound power per component \[W\].
     pub power: BandPower,
-    /// Contact-force mean square, vertical and lateral [N²].
+    /// Contact-force mean square, vertical and lateral \[N²\].
     pub force: [f64; 2],
     /// Wheel velocity mean square at the contact, vertical and lateral [m²/s²].
     pub wheel_velocity: [f64; 2],

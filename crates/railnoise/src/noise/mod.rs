@@ -15,7 +15,7 @@
 //!   through the pad ([`crate::track::TrackParameters::sleeper_displacement_ratio`]) and S′ the
 //!   sleeper area radiating per metre of one rail (half a sleeper per spacing).
 //!
-//! A roughness of band mean square R_b² [m²] (rms², a sum of sinusoids of amplitudes a_i with
+//! A roughness of band mean square R_b² \[m²\] (rms², a sum of sinusoids of amplitudes a_i with
 //! Σ a_i²/2 = R_b², spread evenly over the band's frequencies) then radiates
 //! 2 R_b² ⟨P(f)⟩_b, ⟨·⟩_b the mean over the band's frequencies, taken by
 //! [`crate::spectrum::band_mean`] cut at the wheel's natural frequencies. σ of each radiator
@@ -60,7 +60,7 @@ pub struct NoiseModel<'a> {
     pub contact_stiffness: [f64; 2],
     /// σ of the rail per band (the free-field columns are used).
     pub rail_radiation: &'a [RailRadiationRow],
-    /// Perimeter of the rail section [m].
+    /// Perimeter of the rail section \[m\].
     pub rail_perimeter: f64,
     /// σ of the sleeper per band.
     pub sleeper_radiation: &'a [SleeperRadiationRow],
@@ -71,7 +71,7 @@ pub struct NoiseModel<'a> {
 }
 
 impl NoiseModel<'_> {
-    /// The power per component per unit roughness amplitude at `frequency` [Hz] in band
+    /// The power per component per unit roughness amplitude at `frequency` \[Hz\] in band
     /// number `band` of the radiation tables, in the order of [`BandPower::components`].
     ///
     /// # Errors
@@ -137,7 +137,7 @@ impl NoiseModel<'_> {
         ])
     }
 
-    /// Sound power per band for the roughness mean squares `roughness` [m²] in `bands` (the
+    /// Sound power per band for the roughness mean squares `roughness` \[m²\] in `bands` (the
     /// bands of the radiation tables, in order).
     ///
     /// # Errors
@@ -162,7 +162,7 @@ impl NoiseModel<'_> {
         Ok(responses.into_iter().map(|r| r.power).collect())
     }
 
-    /// Power, force and velocities per band for the roughness mean squares `roughness` [m²],
+    /// Power, force and velocities per band for the roughness mean squares `roughness` \[m²\],
     /// each band mean to the relative `tolerance`.
     ///
     /// # Errors

@@ -20,7 +20,7 @@ use super::Medium;
 use crate::error::{Error, Result};
 use crate::units::{require_positive, Unit};
 
-/// The meridian of a body of revolution in the (r, z) plane [m]: either a polyline from the
+/// The meridian of a body of revolution in the (r, z) plane \[m\]: either a polyline from the
 /// axis to the axis (a solid body), or a closed loop off the axis (a ring, such as a wheel
 /// with its bore).
 #[derive(Debug, Clone, PartialEq)]
@@ -87,19 +87,19 @@ impl Meridian {
         })
     }
 
-    /// The vertices, in counter-clockwise order of the section [m].
+    /// The vertices, in counter-clockwise order of the section \[m\].
     pub fn vertices(&self) -> &[[f64; 2]] {
         &self.vertices
     }
 
-    /// The length of the meridian [m].
+    /// The length of the meridian \[m\].
     pub fn length(&self) -> f64 {
         *arc_lengths(&self.vertices, self.closed)
             .last()
             .expect("edges")
     }
 
-    /// The area of the surface of revolution [m²] (of the polygonal meridian).
+    /// The area of the surface of revolution \[m²\] (of the polygonal meridian).
     pub fn surface_area(&self) -> f64 {
         let n = self.vertices.len();
         let edges = if self.closed { n } else { n - 1 };
@@ -151,7 +151,7 @@ pub struct RingRadiator {
 #[derive(Debug, Clone)]
 pub struct RingField<'a> {
     radiator: &'a RingRadiator,
-    /// Complex pressure amplitude at each element (at θ = 0) [Pa].
+    /// Complex pressure amplitude at each element (at θ = 0) \[Pa\].
     pub pressure: Vec<Complex64>,
     /// Complex outward normal velocity amplitude of each element (at θ = 0) [m/s].
     pub normal_velocity: Vec<Complex64>,
@@ -163,11 +163,11 @@ pub struct RingField<'a> {
 /// below the round-off of the solve (σ below about 1e-15) may be 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModalRadiation {
-    /// Power of the whole motion [W].
+    /// Power of the whole motion \[W\].
     pub power: f64,
-    /// Power of the axial component alone [W].
+    /// Power of the axial component alone \[W\].
     pub power_axial: f64,
-    /// Power of the radial component alone [W].
+    /// Power of the radial component alone \[W\].
     pub power_radial: f64,
     /// σ of the whole motion.
     pub efficiency: f64,
@@ -178,7 +178,7 @@ pub struct ModalRadiation {
 }
 
 impl RingRadiator {
-    /// Meshes `meridian` for `frequency` [Hz] and factors the system of circumferential
+    /// Meshes `meridian` for `frequency` \[Hz\] and factors the system of circumferential
     /// order `order`.
     ///
     /// # Errors
@@ -393,7 +393,7 @@ impl RingRadiator {
 
 impl RingField<'_> {
     /// The radiated power from the surface, W = ½ Re ∫ p v_n* dS, with ∫cos² nθ dθ over
-    /// the circumference [W].
+    /// the circumference \[W\].
     pub fn power(&self) -> f64 {
         let sum = weighted_power(&self.pressure, &self.normal_velocity, self.meridian_areas());
         0.5 * self.radiator.circumference_factor() * sum
@@ -420,7 +420,7 @@ impl RingField<'_> {
         }
     }
 
-    /// The far-field amplitude at polar angle Θ [rad] from the +z axis, in the plane θ = 0:
+    /// The far-field amplitude at polar angle Θ \[rad\] from the +z axis, in the plane θ = 0:
     /// p ≈ D(Θ) e^{−ikr}/r (and ∝ cos nθ around the axis) [Pa·m]. From the Jacobi–Anger
     /// expansion, D = (2π iⁿ/4π) ∫ r_y e^{ikz_y cos Θ} {p [ik n_z cos Θ J_n(β) + k n_r sin Θ J_n′(β)]
     /// − ∂p/∂n J_n(β)} dl, β = k r_y sin Θ.
@@ -455,7 +455,7 @@ impl RingField<'_> {
         Complex64::i().powu(n as u32) * sum * 0.5
     }
 
-    /// The radiated power from the far field, W = ∫|D|²/(2ρ₀c₀) dΩ [W]: equal to
+    /// The radiated power from the far field, W = ∫|D|²/(2ρ₀c₀) dΩ \[W\]: equal to
     /// [`Self::power`] for an exact solution.
     pub fn far_field_power(&self) -> f64 {
         let radiator = self.radiator;

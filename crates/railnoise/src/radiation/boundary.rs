@@ -17,22 +17,22 @@ const CORNER_TURN: f64 = 0.35;
 /// A straight element of a boundary.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Element {
-    /// First end, `[y, z]` or `[r, z]` [m].
+    /// First end, `[y, z]` or `[r, z]` \[m\].
     pub start: [f64; 2],
-    /// Second end [m].
+    /// Second end \[m\].
     pub end: [f64; 2],
     /// Arc length along the input outline, from its first vertex, of the element's midpoint
-    /// [m]: where values given at the outline's vertices are interpolated.
+    /// \[m\]: where values given at the outline's vertices are interpolated.
     pub arc_length: f64,
 }
 
 impl Element {
-    /// Length of the element [m].
+    /// Length of the element \[m\].
     pub fn length(&self) -> f64 {
         (self.end[0] - self.start[0]).hypot(self.end[1] - self.start[1])
     }
 
-    /// Midpoint, the collocation point [m].
+    /// Midpoint, the collocation point \[m\].
     pub fn midpoint(&self) -> [f64; 2] {
         [
             0.5 * (self.start[0] + self.end[0]),

@@ -31,7 +31,7 @@ impl Medium {
         require_positive("sound_speed", self.sound_speed, Unit::M_PER_S)
     }
 
-    /// The acoustic wavenumber k = 2πf/c₀ at `frequency` [Hz] [rad/m].
+    /// The acoustic wavenumber k = 2πf/c₀ at `frequency` \[Hz\] [rad/m].
     pub fn wavenumber(&self, frequency: f64) -> f64 {
         std::f64::consts::TAU * frequency / self.sound_speed
     }

@@ -7,7 +7,7 @@
 use super::quadrature::GaussRule;
 use super::special::bessel_j;
 
-/// σ of a rigid rectangular piston `length` × `width` [m] in a rigid baffle at wavenumber `k`
+/// σ of a rigid rectangular piston `length` × `width` \[m\] in a rigid baffle at wavenumber `k`
 /// [rad/m], referred to its area and velocity. The fourfold integral reduces, with
 /// u = x − x′ and v = y − y′, to the exact double integral
 /// σ = (2k/πab) ∫₀^a ∫₀^b (a − u)(b − v) sin(k√(u² + v²))/√(u² + v²) du dv, integrated by
@@ -40,7 +40,7 @@ pub fn rectangular_piston_efficiency(length: f64, width: f64, k: f64) -> f64 {
     2.0 * k * sum / (std::f64::consts::PI * length * width)
 }
 
-/// σ of a rigid circular piston of `radius` [m] in a rigid baffle at wavenumber `k` [rad/m],
+/// σ of a rigid circular piston of `radius` \[m\] in a rigid baffle at wavenumber `k` [rad/m],
 /// referred to its area and velocity: 1 − J₁(2ka)/(ka) (Kinsler et al., eq. 7.5.12).
 pub fn circular_piston_efficiency(radius: f64, k: f64) -> f64 {
     let ka = k * radius;

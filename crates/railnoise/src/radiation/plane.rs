@@ -25,7 +25,7 @@ pub struct PlaneOptions {
     /// Elements on the perimeter at least, whatever the frequency: the geometry's own
     /// resolution at low frequencies.
     pub min_elements: usize,
-    /// A rigid ground line z = `ground` [m] below the section (image Green's function); the
+    /// A rigid ground line z = `ground` \[m\] below the section (image Green's function); the
     /// fluid is then the half-plane above it.
     pub ground: Option<f64>,
     /// Wavenumber k_x of a wave along the body [rad/m]: the section is solved at
@@ -69,7 +69,7 @@ pub struct PlaneRadiator {
 #[derive(Debug, Clone)]
 pub struct PlaneField<'a> {
     radiator: &'a PlaneRadiator,
-    /// Complex pressure amplitude at each element [Pa].
+    /// Complex pressure amplitude at each element \[Pa\].
     pub pressure: Vec<Complex64>,
     /// Complex normal velocity amplitude of each element, outward [m/s].
     pub normal_velocity: Vec<Complex64>,
@@ -79,7 +79,7 @@ pub struct PlaneField<'a> {
 /// the rigid-body mean-square velocity: σ = W′ / (ρ₀c₀ P ½|V|²).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RigidBodyEfficiency {
-    /// The frequency [Hz].
+    /// The frequency \[Hz\].
     pub frequency: f64,
     /// Vertical motion (along z).
     pub vertical: f64,
@@ -88,7 +88,7 @@ pub struct RigidBodyEfficiency {
 }
 
 impl PlaneRadiator {
-    /// Meshes `section` for `frequency` [Hz] and factors its boundary-element system.
+    /// Meshes `section` for `frequency` \[Hz\] and factors its boundary-element system.
     ///
     /// # Errors
     /// [`Error::OutOfRange`] for a non-positive frequency, fewer than 3 elements per
@@ -169,7 +169,7 @@ impl PlaneRadiator {
         &self.elements
     }
 
-    /// The perimeter P of the section (not of its mesh) that σ is referred to [m].
+    /// The perimeter P of the section (not of its mesh) that σ is referred to \[m\].
     pub fn perimeter(&self) -> f64 {
         self.perimeter
     }
@@ -246,7 +246,7 @@ impl PlaneField<'_> {
     }
 
     /// The far-field amplitude D(θ) in the direction (cos θ, sin θ) of the (y, z) plane, θ
-    /// [rad] from the +y axis towards +z: p ≈ D(θ) e^{−ikr} / √r far from the section
+    /// \[rad\] from the +y axis towards +z: p ≈ D(θ) e^{−ikr} / √r far from the section
     /// (origin at y = z = 0) [Pa·√m].
     pub fn far_field(&self, angle: f64) -> Complex64 {
         let k = self.radiator.k;
@@ -318,7 +318,7 @@ impl PlaneRadiator {
     }
 }
 
-/// σ of the vertical and lateral rigid-body motions of `section` at each frequency [Hz].
+/// σ of the vertical and lateral rigid-body motions of `section` at each frequency \[Hz\].
 ///
 /// # Errors
 /// As [`PlaneRadiator::new`] and [`PlaneRadiator::solve`].

@@ -3,7 +3,7 @@
 use super::boundary::{arc_lengths, check_edges, twice_signed_area, Element};
 use crate::error::{Error, Result};
 
-/// A closed polygonal cross-section in the (y, z) plane, y lateral and z vertical [m],
+/// A closed polygonal cross-section in the (y, z) plane, y lateral and z vertical \[m\],
 /// stored counter-clockwise (the first vertex is not repeated at the end).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
@@ -50,22 +50,22 @@ impl Section {
         })
     }
 
-    /// The vertices, counter-clockwise [m].
+    /// The vertices, counter-clockwise \[m\].
     pub fn vertices(&self) -> &[[f64; 2]] {
         &self.vertices
     }
 
-    /// The perimeter P of the polygon [m].
+    /// The perimeter P of the polygon \[m\].
     pub fn perimeter(&self) -> f64 {
         self.perimeter
     }
 
-    /// The area enclosed [m²].
+    /// The area enclosed \[m²\].
     pub fn area(&self) -> f64 {
         self.area
     }
 
-    /// The lowest z of the section [m].
+    /// The lowest z of the section \[m\].
     pub fn lowest(&self) -> f64 {
         self.vertices
             .iter()

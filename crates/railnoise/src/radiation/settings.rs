@@ -12,9 +12,9 @@ pub struct RadiationSettings {
     pub medium: Medium,
     /// Boundary elements per acoustic wavelength (at least).
     pub elements_per_wavelength: f64,
-    /// Gap from the rail foot down to a rigid ground plane [m] (the `_ground` columns).
+    /// Gap from the rail foot down to a rigid ground plane \[m\] (the `_ground` columns).
     pub ground_distance: f64,
-    /// Sleeper length and width [m], radiating as one baffled rigid piston.
+    /// Sleeper length and width \[m\], radiating as one baffled rigid piston.
     pub sleeper: [f64; 2],
 }
 
@@ -22,7 +22,7 @@ pub struct RadiationSettings {
 /// perimeter and the rigid-body mean-square velocity (`docs/radiation.md`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RailRadiationRow {
-    /// Nominal band frequency [Hz]; σ is computed at its exact centre.
+    /// Nominal band frequency \[Hz\]; σ is computed at its exact centre.
     pub band_hz: f64,
     /// Vertical motion, free field.
     pub vertical_free_field: f64,
@@ -37,7 +37,7 @@ pub struct RailRadiationRow {
 /// One band of `sleeper_radiation.csv`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SleeperRadiationRow {
-    /// Nominal band frequency [Hz].
+    /// Nominal band frequency \[Hz\].
     pub band_hz: f64,
     /// σ of the sleeper as a baffled rigid piston, referred to its area (one face).
     pub sigma: f64,

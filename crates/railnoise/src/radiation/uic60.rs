@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 
-/// The outline as shipped: a CSV of 1000 points (y lateral, z vertical) [m], its first line
+/// The outline as shipped: a CSV of 1000 points (y lateral, z vertical) \[m\], its first line
 /// naming its source (mantelmax/rolland, BSD-3-Clause, `rolland/database/rail/UIC60.csv`).
 pub const UIC60_OUTLINE_CSV: &str = include_str!("../../data/uic60_rail_outline.csv");
 
@@ -55,7 +55,7 @@ pub fn outline_from_csv(text: &str) -> Result<Vec<[f64; 2]>> {
     Ok(points)
 }
 
-/// The UIC 60 outline [m].
+/// The UIC 60 outline \[m\].
 pub fn uic60_outline() -> Vec<[f64; 2]> {
     outline_from_csv(UIC60_OUTLINE_CSV).expect("the shipped outline is valid")
 }

@@ -11,7 +11,7 @@ use crate::spectrum::{
 use crate::units::{require_positive, Unit};
 
 /// The equivalent roughness of a contact-force spectrum [N → m], eq. (10):
-/// R_eq = −F (α^W + α^C + α^R), line by line (signs in [`crate::interaction::linear`]).
+/// R_eq = −F (α^W + α^C + α^R), line by line (signs in the module `interaction::linear`).
 ///
 /// It inverts [`LinearInteraction::force`] exactly: for a linear run R_eq is the input.
 pub fn equivalent_roughness(force: &LineSpectrum, interaction: &LinearInteraction) -> LineSpectrum {
@@ -26,11 +26,11 @@ pub struct ImpactSpectra {
     pub speed: f64,
     /// The one-third-octave bands; the spectra run up to the highest band's upper edge.
     pub bands: Vec<Band>,
-    /// Contact force [N]; line 0 is the mean, the static load.
+    /// Contact force \[N\]; line 0 is the mean, the static load.
     pub force: LineSpectrum,
-    /// The defect input x₀ [m] (positive for an indentation); line 0 is its mean.
+    /// The defect input x₀ \[m\] (positive for an indentation); line 0 is its mean.
     pub trajectory: LineSpectrum,
-    /// Equivalent roughness R_eq [m], eq. (10); no mean line.
+    /// Equivalent roughness R_eq \[m\], eq. (10); no mean line.
     pub equivalent_roughness: LineSpectrum,
 }
 
@@ -39,13 +39,13 @@ pub struct ImpactSpectra {
 pub struct RoughnessBand {
     /// The band.
     pub band: Band,
-    /// Wavelength λ = V/f_m at the band's exact mid-band frequency [m].
+    /// Wavelength λ = V/f_m at the band's exact mid-band frequency \[m\].
     pub wavelength: f64,
-    /// Contact-force fluctuation [N²].
+    /// Contact-force fluctuation \[N²\].
     pub force: BandLevel,
-    /// Equivalent roughness [m²].
+    /// Equivalent roughness \[m²\].
     pub equivalent_roughness: BandLevel,
-    /// Defect input x₀ [m²].
+    /// Defect input x₀ \[m²\].
     pub trajectory: BandLevel,
 }
 
@@ -96,7 +96,7 @@ impl OverallLevels {
 
 impl ImpactSpectra {
     /// The spectra of a time history of one revolution at speed V [m/s] of a wheel of radius
-    /// r [m], up to the upper edge of the highest of `bands`.
+    /// r \[m\], up to the upper edge of the highest of `bands`.
     ///
     /// The period is T = 2πr/V, so the lines lie at multiples of V/(2πr). The force becomes an
     /// equivalent roughness through `interaction`, which should hold the receptances of the

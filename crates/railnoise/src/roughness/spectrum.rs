@@ -28,7 +28,7 @@ pub struct RoughnessSpectrum {
 }
 
 impl RoughnessSpectrum {
-    /// A spectrum from band-centre wavelengths [m] and levels [dB re 1 µm], in any order.
+    /// A spectrum from band-centre wavelengths \[m\] and levels [dB re 1 µm], in any order.
     /// Each wavelength is read as the band whose exact centre is nearest, so nominal labels
     /// (31.5 mm, 12 mm) are accepted.
     ///
@@ -158,7 +158,7 @@ impl RoughnessSpectrum {
         })
     }
 
-    /// The exact band-centre wavelengths λ_j = 10^{j/10} mm [m], decreasing.
+    /// The exact band-centre wavelengths λ_j = 10^{j/10} mm \[m\], decreasing.
     pub fn wavelengths(&self) -> Vec<f64> {
         self.bands.iter().map(|&j| band_centre(j)).collect()
     }
@@ -168,7 +168,7 @@ impl RoughnessSpectrum {
         &self.levels_db
     }
 
-    /// The mean-square roughness of each band [m²].
+    /// The mean-square roughness of each band \[m²\].
     pub fn mean_squares(&self) -> Vec<f64> {
         let reference = Reference::Displacement.value();
         self.levels_db
@@ -231,7 +231,7 @@ impl RoughnessSpectrum {
         }
     }
 
-    /// The mean-square roughness in each frequency band at a speed V [m/s] [m²]: a frequency
+    /// The mean-square roughness in each frequency band at a speed V [m/s] \[m²\]: a frequency
     /// f is the wavelength V/f, and each band receives the energy of every wavelength band in
     /// proportion to the part of its spatial-frequency range 1/λ that falls in [f_l/V, f_u/V]
     /// (the module's piecewise-constant spectral density).

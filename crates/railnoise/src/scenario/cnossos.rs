@@ -37,7 +37,7 @@ pub struct CnossosSpec {
     /// Axles per vehicle N_a; default 4.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub axles: Option<u32>,
-    /// Wheel diameter of the vehicle transfer L_H,VEH [mm]: 920 (default), 840, 680 or 1200.
+    /// Wheel diameter of the vehicle transfer L_H,VEH \[mm\]: 920 (default), 840, 680 or 1200.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wheel_diameter_mm: Option<f64>,
     /// Wheel roughness (Table G-1): `"cast-iron-tread"` (default), `"composite"`,

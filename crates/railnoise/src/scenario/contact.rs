@@ -19,13 +19,13 @@ pub struct ContactSpec {
     /// Hertz constant C_H [GN/m^1.5]; the paper uses 93.7 (section 4.3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hertz_constant_gn_per_m1_5: Option<f64>,
-    /// Railhead crown radius [m]; default 0.3 (UIC 60).
+    /// Railhead crown radius \[m\]; default 0.3 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_head_transverse_radius_m: Option<f64>,
-    /// Transverse radius of the wheel tread [m]; default: flat (conical tread).
+    /// Transverse radius of the wheel tread \[m\]; default: flat (conical tread).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wheel_transverse_radius_m: Option<f64>,
-    /// Young's modulus of the steel [GPa]; default 210.
+    /// Young's modulus of the steel \[GPa\]; default 210.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub youngs_modulus_gpa: Option<f64>,
     /// Poisson's ratio of the steel; default 0.3.
@@ -61,7 +61,7 @@ impl ContactSpec {
         checker.optional(TABLE, "poisson_ratio", self.poisson_ratio)
     }
 
-    /// Young's modulus [Pa] and Poisson's ratio of the steel at the contact: as given, or the
+    /// Young's modulus \[Pa\] and Poisson's ratio of the steel at the contact: as given, or the
     /// defaults behind the paper's constant.
     pub fn elastic_constants(&self) -> (f64, f64) {
         let defaults = ContactGeometry::wu_thompson_2002();
@@ -72,7 +72,7 @@ impl ContactSpec {
         )
     }
 
-    /// The contact geometry for a wheel of the given radius [m]: the keys given, the
+    /// The contact geometry for a wheel of the given radius \[m\]: the keys given, the
     /// defaults of [`ContactGeometry::wu_thompson_2002`] for the rest (also when only the
     /// constant is given: the noise stage needs a patch and a lateral stiffness).
     pub fn geometry(&self, wheel_radius: f64) -> ContactGeometry {
@@ -93,7 +93,7 @@ impl ContactSpec {
         }
     }
 
-    /// The contact spring for a wheel of the given radius [m].
+    /// The contact spring for a wheel of the given radius \[m\].
     ///
     /// # Errors
     /// The constant together with geometry keys; invalid values.

@@ -41,17 +41,17 @@ pub enum DefectSpec {
         /// A label for tables and plots; default: kind and dimensions.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
-        /// Depth [mm].
+        /// Depth \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         depth_mm: Option<f64>,
-        /// Length [mm].
+        /// Length \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         length_mm: Option<f64>,
         /// `"approximate"` (eq. 2, default) or `"exact"` (eq. 1).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         form: Option<NewFlatForm>,
         /// In `[[defect.also]]`: distance around the tread from the start of the main defect
-        /// to the start of this one [mm].
+        /// to the start of this one \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         position_mm: Option<f64>,
         /// Further defects on the same wheel.
@@ -63,11 +63,11 @@ pub enum DefectSpec {
         /// A label for tables and plots.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
-        /// Depth [mm].
+        /// Depth \[mm\].
         depth_mm: f64,
-        /// Length [mm].
+        /// Length \[mm\].
         length_mm: f64,
-        /// In `[[defect.also]]`: position around the tread [mm].
+        /// In `[[defect.also]]`: position around the tread \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         position_mm: Option<f64>,
         /// Further defects on the same wheel.
@@ -79,11 +79,11 @@ pub enum DefectSpec {
         /// A label for tables and plots.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         name: Option<String>,
-        /// Depth [mm].
+        /// Depth \[mm\].
         depth_mm: f64,
-        /// Length [mm].
+        /// Length \[mm\].
         length_mm: f64,
-        /// In `[[defect.also]]`: position around the tread [mm].
+        /// In `[[defect.also]]`: position around the tread \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         position_mm: Option<f64>,
         /// Further defects on the same wheel.
@@ -100,7 +100,7 @@ pub enum DefectSpec {
         /// `"wheel"` (default) or `"rail"`.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         surface: Option<Surface>,
-        /// In `[[defect.also]]`: position around the tread [mm].
+        /// In `[[defect.also]]`: position around the tread \[mm\].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         position_mm: Option<f64>,
         /// Further defects on the same wheel.
@@ -125,7 +125,7 @@ impl DefectSpec {
         self.shared().0.as_deref()
     }
 
-    /// The position given with `position_mm` [mm].
+    /// The position given with `position_mm` \[mm\].
     pub fn position_mm(&self) -> Option<f64> {
         self.shared().1
     }
@@ -207,7 +207,7 @@ impl DefectSpec {
         Ok(())
     }
 
-    /// The wheel trajectory of this defect and its companions on a wheel of radius r [m].
+    /// The wheel trajectory of this defect and its companions on a wheel of radius r \[m\].
     ///
     /// # Errors
     /// Invalid geometry, overlaps, a `position_mm` on the main defect, nested `also`.

@@ -16,7 +16,7 @@ use crate::units::{CM4, MM};
 const TABLE: &str = "[track.lateral]";
 
 /// Default lateral offset of the contact from the rail's centre line, towards the field side
-/// [mm]. Assumed: 10 mm, the middle of the 0–20 mm that the `sensitivity` output spans (the
+/// \[mm\]. Assumed: 10 mm, the middle of the 0–20 mm that the `sensitivity` output spans (the
 /// paper gives no contact position).
 pub const DEFAULT_CONTACT_OFFSET_MM: f64 = 10.0;
 
@@ -25,10 +25,10 @@ pub const DEFAULT_CONTACT_OFFSET_MM: f64 = 10.0;
 #[serde(deny_unknown_fields)]
 pub struct LateralTrackSpec {
     /// Lateral offset e of the contact from the rail's centre line, positive towards the field
-    /// side [mm]; default 10 (assumed).
+    /// side \[mm\]; default 10 (assumed).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_offset_mm: Option<f64>,
-    /// Height h of the contact above the rail's shear centre [mm]; default 131.1 (UIC 60 head
+    /// Height h of the contact above the rail's shear centre \[mm\]; default 131.1 (UIC 60 head
     /// top).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_height_mm: Option<f64>,
@@ -48,19 +48,19 @@ pub struct LateralTrackSpec {
     /// k_p b²/12 from the vertical pad over the 150 mm foot.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rotational_pad_stiffness_kn: Option<f64>,
-    /// Second moment of area for lateral bending I_z [cm⁴]; default 512.3 (UIC 60).
+    /// Second moment of area for lateral bending I_z \[cm⁴\]; default 512.3 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_lateral_second_moment_cm4: Option<f64>,
     /// Timoshenko shear coefficient for lateral bending; default 0.54 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_lateral_shear_coefficient: Option<f64>,
-    /// St Venant torsion constant J [cm⁴]; default 209.2 (UIC 60).
+    /// St Venant torsion constant J \[cm⁴\]; default 209.2 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_torsion_constant_cm4: Option<f64>,
-    /// Polar moment of area about the centroid [cm⁴]; default 3550.6 (UIC 60).
+    /// Polar moment of area about the centroid \[cm⁴\]; default 3550.6 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_polar_moment_cm4: Option<f64>,
-    /// Height of the centroid above the shear centre [mm]; default 40 (UIC 60).
+    /// Height of the centroid above the shear centre \[mm\]; default 40 (UIC 60).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub centroid_above_shear_centre_mm: Option<f64>,
 }

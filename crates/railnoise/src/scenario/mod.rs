@@ -70,7 +70,7 @@ pub const NOISE_FIG21_SCENARIO: &str = include_str!("noise-fig21.toml");
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleSpec {
-    /// Static wheel load W [kN]; the paper uses 100 (also 25 and 50 in Fig. 23).
+    /// Static wheel load W \[kN\]; the paper uses 100 (also 25 and 50 in Fig. 23).
     pub static_load_kn: f64,
 }
 
@@ -128,7 +128,7 @@ fn is_default<T: Default + PartialEq>(value: &T) -> bool {
     *value == T::default()
 }
 
-/// The paper's wheel radius [m], for commands run on a scenario without a `[wheel]`.
+/// The paper's wheel radius \[m\], for commands run on a scenario without a `[wheel]`.
 pub const DEFAULT_WHEEL_RADIUS_M: f64 = crate::paper::WHEEL_RADIUS;
 
 /// Most `[[defect]]` tables a scenario may list. Each is its own time integration of several
@@ -141,7 +141,7 @@ pub const MAX_DEFECTS: usize = 1000;
 /// integration step.
 pub const MAX_ALSO: usize = 100;
 
-/// Longest `name` of a defect [characters]. The name labels every row of the time history and
+/// Longest `name` of a defect \[characters\]. The name labels every row of the time history and
 /// every legend entry: 200 characters holds any descriptive label (a site, a date, a wheel
 /// number) while bounding what it adds to a history of a hundred thousand rows to 20 MB.
 pub const MAX_NAME_CHARS: usize = 200;
@@ -153,7 +153,7 @@ pub struct Case {
     pub label: String,
     /// The track: its receptance, state space and, if fitted, the fit.
     pub track: PreparedTrack,
-    /// Wheel radius [m].
+    /// Wheel radius \[m\].
     pub wheel_radius: f64,
     /// The coupled wheel–contact–track system under its static load.
     pub system: CoupledSystem,
@@ -299,7 +299,7 @@ impl Scenario {
             .ok_or_else(|| missing("[track]", "this command"))
     }
 
-    /// The wheel radius [m]: `[wheel] radius_m`, or the paper's 0.46 m without a `[wheel]`.
+    /// The wheel radius \[m\]: `[wheel] radius_m`, or the paper's 0.46 m without a `[wheel]`.
     pub fn wheel_radius_or_default(&self) -> f64 {
         self.wheel
             .as_ref()
@@ -480,7 +480,7 @@ fn short_flats(context: &str, trajectory: &WheelTrajectory, patch: f64) -> Vec<S
 }
 
 impl Case {
-    /// The same case under another static load [N].
+    /// The same case under another static load \[N\].
     ///
     /// # Errors
     /// A non-positive load.

@@ -16,11 +16,11 @@ use crate::wheel::fe::{
 };
 use crate::wheel::{DampingRule, ModalWheel};
 
-/// Default target element size [mm]: within 0.1 % of a 3.5 mm mesh for every mode below
+/// Default target element size \[mm\]: within 0.1 % of a 3.5 mm mesh for every mode below
 /// 6 kHz (docs/wheel-modes.md).
 pub const DEFAULT_ELEMENT_SIZE_MM: f64 = 10.0;
 
-/// Unsprung mass per wheel of the paper's wheelset [kg]: M_w of Fig. 7.
+/// Unsprung mass per wheel of the paper's wheelset \[kg\]: M_w of Fig. 7.
 pub const DEFAULT_AXLE_MASS_KG: f64 = 600.0;
 
 /// The named cross-sections.
@@ -58,45 +58,45 @@ pub struct ModalWheelSpec {
     /// `"uic-920-freight"` (default) or `"outline"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub section: Option<SectionName>,
-    /// Outline vertices (r, z) [mm], for `section = "outline"`.
+    /// Outline vertices (r, z) \[mm\], for `section = "outline"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outline_mm: Option<Vec<[f64; 2]>>,
-    /// The nominal contact point (r, z) on the outline [mm], for `section = "outline"`.
+    /// The nominal contact point (r, z) on the outline \[mm\], for `section = "outline"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contact_point_mm: Option<[f64; 2]>,
-    /// Preset overrides [mm] (see `WheelSection`): default the preset's, with the tread radius
+    /// Preset overrides \[mm\] (see `WheelSection`): default the preset's, with the tread radius
     /// taken from `[wheel] radius_m`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tread_radius_mm: Option<f64>,
-    /// Rim width [mm].
+    /// Rim width \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rim_width_mm: Option<f64>,
-    /// Rim depth below the tread [mm].
+    /// Rim depth below the tread \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rim_depth_mm: Option<f64>,
-    /// Web thickness [mm].
+    /// Web thickness \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub web_thickness_mm: Option<f64>,
-    /// Axial offset of the web mid-plane from the taping line [mm].
+    /// Axial offset of the web mid-plane from the taping line \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub web_offset_mm: Option<f64>,
-    /// Bore radius [mm].
+    /// Bore radius \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hub_bore_radius_mm: Option<f64>,
-    /// Hub outer radius [mm].
+    /// Hub outer radius \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hub_outer_radius_mm: Option<f64>,
-    /// Hub width [mm].
+    /// Hub width \[mm\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hub_width_mm: Option<f64>,
-    /// Target element size [mm]; default 10.
+    /// Target element size \[mm\]; default 10.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub element_size_mm: Option<f64>,
     /// Most elements of the mesh, a bound on the work of the solve; default
     /// [`DEFAULT_MAX_ELEMENTS`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_elements: Option<usize>,
-    /// Keep modes below this [Hz]; default 6000 (section 6.2).
+    /// Keep modes below this \[Hz\]; default 6000 (section 6.2).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frequency_limit_hz: Option<f64>,
     /// Highest circumferential order; default 10.
@@ -105,10 +105,10 @@ pub struct ModalWheelSpec {
     /// `"fixed"` (default), `"free"` or `"mass"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hub: Option<HubName>,
-    /// Mass moving with the bore for `hub = "mass"` [kg].
+    /// Mass moving with the bore for `hub = "mass"` \[kg\].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub hub_mass_kg: Option<f64>,
-    /// Unsprung mass per wheel moving rigidly with a held bore [kg], added to the receptance
+    /// Unsprung mass per wheel moving rigidly with a held bore \[kg\], added to the receptance
     /// as the wheelset's rigid-body motion; default 600 (the paper's M_w, Fig. 7) with
     /// `hub = "fixed"`, none otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -122,7 +122,7 @@ pub struct ModalWheelSpec {
     /// Loss factor of n = 1 modes; default 2e-2.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub loss_factor_n1: Option<f64>,
-    /// Young's modulus of the wheel steel [GPa]; default 210.
+    /// Young's modulus of the wheel steel \[GPa\]; default 210.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub youngs_modulus_gpa: Option<f64>,
     /// Poisson's ratio of the wheel steel; default 0.3.
@@ -186,7 +186,7 @@ impl ModalWheelSpec {
             .try_for_each(|(key, value)| checker.optional(TABLE, key, *value))
     }
 
-    /// The finite-element model, for a wheel of rolling radius `radius` [m] unless the table
+    /// The finite-element model, for a wheel of rolling radius `radius` \[m\] unless the table
     /// sets its own.
     ///
     /// # Errors

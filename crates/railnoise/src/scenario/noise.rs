@@ -257,7 +257,7 @@ pub struct ContactFilterSpec {
     /// `"none"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kind: Option<ContactFilter>,
-    /// Wheel load the patch is sized for [kN]; default the load of each case (so the filter
+    /// Wheel load the patch is sized for \[kN\]; default the load of each case (so the filter
     /// follows the load); set it to hold the filter fixed across loads.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub load_kn: Option<f64>,
@@ -277,7 +277,7 @@ impl ContactFilterSpec {
         self.kind.unwrap_or(ContactFilter::Cnossos)
     }
 
-    /// The load the patch is sized for at a case's load W [N] [N].
+    /// The load the patch is sized for at a case's load W \[N\] \[N\].
     pub fn load(&self, case_load: f64) -> f64 {
         self.load_kn.map_or(case_load, |l| l * KN)
     }
@@ -317,7 +317,7 @@ pub struct NoiseSpec {
     /// Speeds of `railnoise noise-sweep` [km/h]; default 30–200 km/h in steps of 10 (Fig. 21).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speeds_kmh: Option<Vec<f64>>,
-    /// Static wheel loads of `railnoise noise-sweep` [kN]; default `[vehicle] static_load_kn`.
+    /// Static wheel loads of `railnoise noise-sweep` \[kN\]; default `[vehicle] static_load_kn`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub loads_kn: Option<Vec<f64>>,
 }

@@ -14,11 +14,11 @@ const TABLE: &str = "[radiation]";
 /// with constant elements; the UIC 60's σ changes by less than 0.8 % at 20 (docs/radiation.md).
 pub const DEFAULT_ELEMENTS_PER_WAVELENGTH: f64 = 10.0;
 
-/// Default gap from the rail foot to the rigid ground [m]. Assumed: a 10 mm rail pad, the
+/// Default gap from the rail foot to the rigid ground \[m\]. Assumed: a 10 mm rail pad, the
 /// sleeper top below it being the nearest rigid surface.
 pub const DEFAULT_GROUND_DISTANCE_M: f64 = 0.01;
 
-/// Default sleeper length × width [m]. Assumed: a monobloc concrete sleeper (the paper's track,
+/// Default sleeper length × width \[m\]. Assumed: a monobloc concrete sleeper (the paper's track,
 /// section 3.2, gives only its mass), 2.5 m × 0.25 m; each rail is given half of it.
 pub const DEFAULT_SLEEPER_M: [f64; 2] = [2.5, 0.25];
 
@@ -35,13 +35,13 @@ pub struct RadiationSpec {
     /// Boundary elements per acoustic wavelength; default 10.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub elements_per_wavelength: Option<f64>,
-    /// Gap from the rail foot down to the rigid ground [m]; default 0.01 (assumed).
+    /// Gap from the rail foot down to the rigid ground \[m\]; default 0.01 (assumed).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ground_distance_m: Option<f64>,
-    /// Sleeper length [m]; default 2.5 (assumed).
+    /// Sleeper length \[m\]; default 2.5 (assumed).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sleeper_length_m: Option<f64>,
-    /// Sleeper width [m]; default 0.25 (assumed).
+    /// Sleeper width \[m\]; default 0.25 (assumed).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sleeper_width_m: Option<f64>,
     /// A rail outline CSV (`y_m,z_m` or `y_mm,z_mm`, z up), relative to the scenario file;

@@ -38,7 +38,7 @@ pub const DEFAULT_MAX_REVOLUTIONS: usize = 50;
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimulationSpec {
-    /// RK4 step [µs]; default: automatic, from the system's highest natural frequency.
+    /// RK4 step \[µs\]; default: automatic, from the system's highest natural frequency.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time_step_us: Option<f64>,
     /// A number of revolutions (default 1), or `"until-periodic"`.

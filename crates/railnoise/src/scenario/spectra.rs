@@ -6,14 +6,14 @@ use crate::error::{Error, Result};
 use crate::scenario::Checker;
 use crate::spectrum::{third_octave_bands, Band};
 
-/// Default highest band [Hz]: the 10 kHz band, the top of section 6.1's range.
+/// Default highest band \[Hz\]: the 10 kHz band, the top of section 6.1's range.
 pub const DEFAULT_MAX_BAND_HZ: f64 = 10_000.0;
 
 /// The `[spectra]` table; every key is optional.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpectraSpec {
-    /// Highest one-third-octave band [Hz] (its nominal frequency); default 10 000. A coarser
+    /// Highest one-third-octave band \[Hz\] (its nominal frequency); default 10 000. A coarser
     /// step resolves fewer bands: h ≤ 1/(2 f_upper) of the highest.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_band_hz: Option<f64>,

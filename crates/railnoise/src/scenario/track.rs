@@ -36,11 +36,11 @@ pub enum TrackModelName {
     Continuous,
 }
 
-/// Default fit band [Hz]: the paper's 50–5000 Hz (section 3.2).
+/// Default fit band \[Hz\]: the paper's 50–5000 Hz (section 3.2).
 pub const DEFAULT_FIT_BAND_HZ: [f64; 2] = [50.0, 5000.0];
 /// Default fit order: eq. (7) as printed.
 pub const DEFAULT_FIT_ORDER: usize = 4;
-/// Default largest fit error [dB].
+/// Default largest fit error \[dB\].
 pub const DEFAULT_FIT_TOLERANCE_DB: f64 = 3.0;
 /// Samples per decade of the fit band.
 const FIT_POINTS_PER_DECADE: f64 = 100.0;
@@ -79,10 +79,10 @@ pub enum TrackSpec {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Table1Track {
-    /// Rail Young's modulus E [GPa]; Table 1: 210.
+    /// Rail Young's modulus E \[GPa\]; Table 1: 210.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_youngs_modulus_gpa: Option<f64>,
-    /// Rail shear modulus G [GPa]; Table 1: 77.
+    /// Rail shear modulus G \[GPa\]; Table 1: 77.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_shear_modulus_gpa: Option<f64>,
     /// Rail density ρ [kg/m³]; Table 1: 7850.
@@ -91,10 +91,10 @@ pub struct Table1Track {
     /// Rail loss factor η_r (on E and G); Table 1: 0.02.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_loss_factor: Option<f64>,
-    /// Rail cross-section area A [cm²]; Table 1: 76.9.
+    /// Rail cross-section area A \[cm²\]; Table 1: 76.9.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_area_cm2: Option<f64>,
-    /// Rail second moment of area for vertical bending I [cm⁴]; Table 1: 3055.
+    /// Rail second moment of area for vertical bending I \[cm⁴\]; Table 1: 3055.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_second_moment_cm4: Option<f64>,
     /// Timoshenko shear coefficient κ; Table 1: 0.4.
@@ -115,7 +115,7 @@ pub struct Table1Track {
     /// Ballast loss factor η_b; Table 1: 1.0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ballast_loss_factor: Option<f64>,
-    /// Sleeper spacing [m] (positions of the track decay rate); section 3.2: 0.6.
+    /// Sleeper spacing \[m\] (positions of the track decay rate); section 3.2: 0.6.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sleeper_spacing_m: Option<f64>,
     /// `"timoshenko"` (default) or `"euler-bernoulli"`.
@@ -124,13 +124,13 @@ pub struct Table1Track {
     /// `"pad-sleeper-ballast"` (default) or `"winkler"` (no sleeper mass).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub foundation: Option<Foundation>,
-    /// Band of the rational fit [Hz]; default [50, 5000].
+    /// Band of the rational fit \[Hz\]; default [50, 5000].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_band_hz: Option<[f64; 2]>,
     /// Order N of the fit; default 4.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_order: Option<usize>,
-    /// Largest magnitude error of the fit over its band [dB]; default 3.
+    /// Largest magnitude error of the fit over its band \[dB\]; default 3.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_tolerance_db: Option<f64>,
     /// `"sanathanan-koerner"` (default), `"least-squares"` or `"minimax"`.
@@ -146,17 +146,17 @@ pub struct Table1Track {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContinuousTrack {
-    /// Rail Young's modulus E [GPa].
+    /// Rail Young's modulus E \[GPa\].
     pub rail_youngs_modulus_gpa: f64,
-    /// Rail shear modulus G [GPa].
+    /// Rail shear modulus G \[GPa\].
     pub rail_shear_modulus_gpa: f64,
     /// Rail density ρ [kg/m³].
     pub rail_density_kg_per_m3: f64,
     /// Rail loss factor η_r (on E and G).
     pub rail_loss_factor: f64,
-    /// Rail cross-section area A [cm²].
+    /// Rail cross-section area A \[cm²\].
     pub rail_area_cm2: f64,
-    /// Rail second moment of area for vertical bending I [cm⁴].
+    /// Rail second moment of area for vertical bending I \[cm⁴\].
     pub rail_second_moment_cm4: f64,
     /// Timoshenko shear coefficient κ.
     pub rail_shear_coefficient: f64,
@@ -170,19 +170,19 @@ pub struct ContinuousTrack {
     pub ballast_stiffness_mn_per_m2: f64,
     /// Ballast loss factor η_b.
     pub ballast_loss_factor: f64,
-    /// Sleeper spacing [m] (positions of the track decay rate).
+    /// Sleeper spacing \[m\] (positions of the track decay rate).
     pub sleeper_spacing_m: f64,
     /// `"timoshenko"` or `"euler-bernoulli"`.
     pub beam: BeamTheory,
     /// `"pad-sleeper-ballast"` or `"winkler"`.
     pub foundation: Foundation,
-    /// Band of the rational fit [Hz]; default [50, 5000].
+    /// Band of the rational fit \[Hz\]; default [50, 5000].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_band_hz: Option<[f64; 2]>,
     /// Order N of the fit; default 4.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_order: Option<usize>,
-    /// Largest magnitude error of the fit over its band [dB]; default 3.
+    /// Largest magnitude error of the fit over its band \[dB\]; default 3.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_tolerance_db: Option<f64>,
     /// `"sanathanan-koerner"` (default), `"least-squares"` or `"minimax"`.
@@ -215,7 +215,7 @@ pub struct PreparedTrack {
     pub physical: Option<TrackParameters>,
     /// The fit and its accuracy, when the receptance was fitted.
     pub fit: Option<RationalFit>,
-    /// The band it was fitted over [Hz].
+    /// The band it was fitted over \[Hz\].
     pub fit_band_hz: Option<[f64; 2]>,
 }
 

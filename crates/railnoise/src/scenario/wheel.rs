@@ -29,19 +29,19 @@ pub enum WheelModelName {
 pub enum WheelSpec {
     /// The two-mass wheel of Fig. 7.
     TwoMass {
-        /// Wheel (rolling) radius [m]. The paper's UIC 920 mm wheel has 0.46 m.
+        /// Wheel (rolling) radius \[m\]. The paper's UIC 920 mm wheel has 0.46 m.
         radius_m: f64,
     },
     /// The three-mass simplified modal wheel of Fig. 15.
     ThreeMass {
-        /// Wheel (rolling) radius [m].
+        /// Wheel (rolling) radius \[m\].
         radius_m: f64,
     },
     /// A user chain of masses, springs and dampers.
     Chain {
-        /// Wheel (rolling) radius [m].
+        /// Wheel (rolling) radius \[m\].
         radius_m: f64,
-        /// Chain masses from the top to the contact [kg].
+        /// Chain masses from the top to the contact \[kg\].
         masses_kg: Vec<f64>,
         /// Spring stiffness between consecutive masses [GN/m].
         stiffnesses_gn_per_m: Vec<f64>,
@@ -60,7 +60,7 @@ impl WheelSpec {
         }
     }
 
-    /// The wheel radius as written [m].
+    /// The wheel radius as written \[m\].
     pub fn radius_m(&self) -> f64 {
         match self {
             WheelSpec::TwoMass { radius_m }

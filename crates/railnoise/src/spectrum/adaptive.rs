@@ -8,13 +8,13 @@
 //! each peak and at geometric steps of its half-width around it, so that the quadrature sees
 //! every peak however narrow. Stated in one place for every band average of the noise model.
 
-/// A peak of the integrand: its frequency and its half-power half-width [Hz] (f_n η/2 for a
+/// A peak of the integrand: its frequency and its half-power half-width \[Hz\] (f_n η/2 for a
 /// mode of loss factor η).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Peak {
-    /// Frequency of the peak [Hz].
+    /// Frequency of the peak \[Hz\].
     pub frequency: f64,
-    /// Half-power half-width [Hz], > 0.
+    /// Half-power half-width \[Hz\], > 0.
     pub half_width: f64,
 }
 
@@ -54,7 +54,7 @@ const MAX_DEPTH: u32 = 30;
 /// Cuts of the peaks' neighbourhoods: at the peak and at ±(1, 4, 16, 64) half-widths.
 const NEIGHBOURHOOD: [f64; 4] = [1.0, 4.0, 16.0, 64.0];
 
-/// The mean of `f` over [`lower`, `upper`] [Hz] (its integral over the width), to a relative
+/// The mean of `f` over [`lower`, `upper`] \[Hz\] (its integral over the width), to a relative
 /// tolerance `tolerance` of the integral, with the `peaks` inside cut out first.
 pub fn band_mean(
     lower: f64,

@@ -1,6 +1,6 @@
 //! Frequency axes for narrowband curves (receptances, as in Figs. 6 and 8).
 
-/// Frequencies [Hz] from `from` to `to` inclusive, `per_decade` points per decade evenly spaced
+/// Frequencies \[Hz\] from `from` to `to` inclusive, `per_decade` points per decade evenly spaced
 /// in log f, anchored at `from` (the last point is `to` exactly).
 ///
 /// # Panics

@@ -21,13 +21,13 @@ const NOMINAL_DECADE: [f64; 10] = [10.0, 12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.
 pub struct Band {
     /// Band number x: 0 is the 1 kHz band.
     pub index: i32,
-    /// Nominal mid-band frequency [Hz], the label.
+    /// Nominal mid-band frequency \[Hz\], the label.
     pub nominal: f64,
-    /// Exact mid-band frequency f_m [Hz].
+    /// Exact mid-band frequency f_m \[Hz\].
     pub centre: f64,
-    /// Lower edge [Hz].
+    /// Lower edge \[Hz\].
     pub lower: f64,
-    /// Upper edge [Hz].
+    /// Upper edge \[Hz\].
     pub upper: f64,
 }
 
@@ -53,7 +53,7 @@ impl Band {
         }
     }
 
-    /// Whether a frequency [Hz] belongs to the band, lower edge included, upper excluded.
+    /// Whether a frequency \[Hz\] belongs to the band, lower edge included, upper excluded.
     pub fn contains(&self, frequency: f64) -> bool {
         frequency >= self.lower && frequency < self.upper
     }
@@ -72,7 +72,7 @@ impl Band {
 /// Lowest and highest band numbers whose labels [`bands_between`] knows: 1 Hz and 200 kHz.
 const LABELLED: [i32; 2] = [-30, 23];
 
-/// The bands whose nominal frequencies run from `from` to `to` [Hz], inclusive.
+/// The bands whose nominal frequencies run from `from` to `to` \[Hz\], inclusive.
 ///
 /// # Panics
 /// If a nominal frequency is not a one-third-octave label from 1 Hz to 200 kHz (a programming

@@ -184,20 +184,20 @@ pub struct PeriodRecord<'a> {
 /// The lines of a periodic signal: complex rms amplitudes at the harmonics of 1/T.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LineSpectrum {
-    /// Fundamental frequency f₁ = 1/T [Hz]; line m lies at m f₁.
+    /// Fundamental frequency f₁ = 1/T \[Hz\]; line m lies at m f₁.
     pub fundamental: f64,
     /// Complex rms amplitudes a_m of the lines m = 0, 1, 2, … [unit of the signal]; a₀ is the
     /// mean.
     pub lines: Vec<Complex64>,
-    /// Frequency up to which the spectrum is complete [Hz]: the Nyquist frequency 1/(2h) of
+    /// Frequency up to which the spectrum is complete \[Hz\]: the Nyquist frequency 1/(2h) of
     /// the record it was computed from, or the limit a derived spectrum was computed to.
     pub upper_limit: f64,
 }
 
 impl LineSpectrum {
-    /// The line spectrum of one period of a record sampled every `time_step` [s].
+    /// The line spectrum of one period of a record sampled every `time_step` \[s\].
     ///
-    /// The period T [s] must be a whole number N of steps; the last N samples are used, so a
+    /// The period T \[s\] must be a whole number N of steps; the last N samples are used, so a
     /// record of several periods gives the spectrum of its last (the most settled) period.
     ///
     /// # Errors
@@ -222,7 +222,7 @@ impl LineSpectrum {
         })
     }
 
-    /// The line spectrum up to `limit` [Hz] of one period of N samples whose first ones are
+    /// The line spectrum up to `limit` \[Hz\] of one period of N samples whose first ones are
     /// `recorded` and whose rest is known in closed form: `tail[m]` is the rest's part of line
     /// m of the discrete Fourier transform, Σ_{k ≥ recorded} x_k e^{−2πimk/N} (zero beyond
     /// the lines given). The signal's slope jumps `kinks` are corrected in the lines, exactly
@@ -304,7 +304,7 @@ impl LineSpectrum {
         Ok(spectra)
     }
 
-    /// Frequency of line m [Hz].
+    /// Frequency of line m \[Hz\].
     pub fn frequency(&self, m: usize) -> f64 {
         m as f64 * self.fundamental
     }
@@ -350,7 +350,7 @@ impl LineSpectrum {
         }
     }
 
-    /// The lines up to and including `limit` [Hz] (at most [`LineSpectrum::upper_limit`]),
+    /// The lines up to and including `limit` \[Hz\] (at most [`LineSpectrum::upper_limit`]),
     /// which becomes the new upper limit.
     pub fn truncated(&self, limit: f64) -> LineSpectrum {
         let (count, limit) = self.count_to(limit);
@@ -378,7 +378,7 @@ impl LineSpectrum {
         (count, limit)
     }
 
-    /// The narrowband levels: (frequency [Hz], level [dB re `reference`]) of each line m ≥ 1.
+    /// The narrowband levels: (frequency \[Hz\], level [dB re `reference`]) of each line m ≥ 1.
     pub fn line_levels_db(&self, reference: Reference) -> Vec<(f64, f64)> {
         (1..self.lines.len())
             .map(|m| {

@@ -38,7 +38,7 @@ use crate::spectrum::lanes::{Lanes, ANCHOR_BLOCK as BLOCK, LANES};
 /// A jump of a signal's rate of change at a time within its period.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SlopeJump {
-    /// Time of the kink from the start of the record [s].
+    /// Time of the kink from the start of the record \[s\].
     pub time: f64,
     /// Rate just after the kink minus the rate just before [signal unit/s].
     pub jump: f64,

@@ -13,7 +13,7 @@ pub enum Reference {
     Displacement,
     /// Velocity: 10⁻⁹ m/s (ISO 1683).
     Velocity,
-    /// Sound power: 1 pW (ISO 1683); its "mean square" is the power itself [W].
+    /// Sound power: 1 pW (ISO 1683); its "mean square" is the power itself \[W\].
     Power,
 }
 
@@ -40,7 +40,7 @@ impl Reference {
     }
 }
 
-/// The level 10 log₁₀(mean square / ref²) [dB] of a mean square in SI units squared.
+/// The level 10 log₁₀(mean square / ref²) \[dB\] of a mean square in SI units squared.
 ///
 /// Zero gives −∞ dB.
 pub fn level_db(mean_square: f64, reference: Reference) -> f64 {

@@ -30,7 +30,7 @@ fn unnormalised(frequency: f64, [f1, f2, f3, f4]: [f64; 4]) -> f64 {
     20.0 * gain.log10()
 }
 
-/// The A-weighting A(f) [dB] at a frequency [Hz], IEC 61672-1:2013 eq. (E.6).
+/// The A-weighting A(f) \[dB\] at a frequency \[Hz\], IEC 61672-1:2013 eq. (E.6).
 ///
 /// Normalised so that A(1000 Hz) = 0 exactly (the standard's A₁₀₀₀ = −2.000 dB is this
 /// normalisation rounded). The weighting of a one-third-octave band is taken at its exact

@@ -7,7 +7,7 @@ use crate::roughness::{ImpactSpectra, OverallLevels, RoughnessBand};
 use crate::scenario::Case;
 use crate::spectrum::Band;
 
-/// The band range of the overall levels [Hz]: section 6.1 compares 20–5000 Hz.
+/// The band range of the overall levels \[Hz\]: section 6.1 compares 20–5000 Hz.
 pub const OVERALL_BAND_RANGE_HZ: [f64; 2] = [20.0, 5000.0];
 
 /// The spectra of one case over one revolution.
@@ -64,7 +64,7 @@ pub struct CaseOutcome {
     pub speed: f64,
     /// The response of the last revolution.
     pub response: ImpactResponse,
-    /// The RK4 stability limit with the contact linearised at the peak force [s].
+    /// The RK4 stability limit with the contact linearised at the peak force \[s\].
     pub stability_limit: f64,
     /// The spectra of the revolution.
     pub spectra: CaseSpectra,
@@ -104,7 +104,7 @@ pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
     super::map_in_order(cases, one)
 }
 
-/// The largest step [s] whose history resolves every band: 1/(2 f_upper) of the highest.
+/// The largest step \[s\] whose history resolves every band: 1/(2 f_upper) of the highest.
 pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
     highest_edge(bands).map(|upper| 0.5 / upper)
 }
@@ -121,10 +121,10 @@ pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
 /// it is 0.013 × (0.05/0.058)^{5/2} ≈ 0.009 dB.
 pub const BAND_STEP_PRODUCT: f64 = 0.05;
 
-/// The tolerance of the band levels of a run at the automatic step [dB].
+/// The tolerance of the band levels of a run at the automatic step \[dB\].
 pub const BAND_TOLERANCE_DB: f64 = 0.01;
 
-/// The largest automatic step [s] for band levels to [`BAND_TOLERANCE_DB`] up to the highest
+/// The largest automatic step \[s\] for band levels to [`BAND_TOLERANCE_DB`] up to the highest
 /// band: [`BAND_STEP_PRODUCT`]/f_upper.
 pub fn accurate_step_for(bands: &[Band]) -> Option<f64> {
     highest_edge(bands).map(|upper| BAND_STEP_PRODUCT / upper)

@@ -13,7 +13,7 @@ pub fn radiation_bands() -> Vec<Band> {
     bands_between(50.0, 10_000.0)
 }
 
-/// σ of the rail section `outline` [m] (y lateral, z up) in each band, free field and with a
+/// σ of the rail section `outline` \[m\] (y lateral, z up) in each band, free field and with a
 /// rigid ground `settings.ground_distance` below its lowest point; the bands in parallel.
 ///
 /// # Errors

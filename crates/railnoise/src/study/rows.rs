@@ -20,9 +20,9 @@ fn cell(value: Option<f64>) -> String {
 /// One one-third-octave band of a revolution's spectra.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BandRow {
-    /// Nominal mid-band frequency [Hz].
+    /// Nominal mid-band frequency \[Hz\].
     pub band_hz: f64,
-    /// Wavelength V/f at the exact mid-band frequency [m].
+    /// Wavelength V/f at the exact mid-band frequency \[m\].
     pub wavelength_m: f64,
     /// Contact-force fluctuation [dB re 1 N].
     pub force_db: Option<f64>,
@@ -67,25 +67,25 @@ pub struct SweepRow {
     pub defect: String,
     /// Train speed [km/h].
     pub speed_kmh: f64,
-    /// Static wheel load [kN].
+    /// Static wheel load \[kN\].
     pub load_kn: f64,
-    /// Largest contact force [kN].
+    /// Largest contact force \[kN\].
     pub peak_force_kn: f64,
     /// Peak force over the static load.
     pub peak_ratio: f64,
-    /// Smallest contact force [kN].
+    /// Smallest contact force \[kN\].
     pub min_force_kn: f64,
     /// Number of losses of contact.
     pub loss_of_contact_count: usize,
-    /// Total time out of contact [ms].
+    /// Total time out of contact \[ms\].
     pub time_out_of_contact_ms: f64,
-    /// When the peak force occurs [ms].
+    /// When the peak force occurs \[ms\].
     pub peak_time_ms: f64,
     /// Number of impacts (re-contacts after a loss of contact).
     pub impact_count: usize,
-    /// Start of the first loss of contact [ms], if any.
+    /// Start of the first loss of contact \[ms\], if any.
     pub first_loss_of_contact_ms: Option<f64>,
-    /// RK4 step [µs].
+    /// RK4 step \[µs\].
     pub time_step_us: f64,
     /// Overall force level over 20–5000 Hz [dB re 1 N].
     pub force_db_20_5000_hz: Option<f64>,

@@ -14,20 +14,20 @@ use crate::units::KN;
 /// One loss of contact [ms from the start of the defect].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ContactLossSummary {
-    /// When contact is lost [ms].
+    /// When contact is lost \[ms\].
     pub start_ms: f64,
-    /// When it is regained [ms].
+    /// When it is regained \[ms\].
     pub end_ms: f64,
 }
 
 /// One impact: the wheel coming back onto the rail after a loss of contact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ImpactSummaryRow {
-    /// When contact is regained [ms].
+    /// When contact is regained \[ms\].
     pub time_ms: f64,
-    /// The peak force of the re-contact [kN].
+    /// The peak force of the re-contact \[kN\].
     pub peak_force_kn: f64,
-    /// When that peak occurs [ms].
+    /// When that peak occurs \[ms\].
     pub peak_time_ms: f64,
 }
 
@@ -75,25 +75,25 @@ pub struct CaseSummary {
     pub defect: String,
     /// Train speed [km/h].
     pub speed_kmh: f64,
-    /// Static wheel load W [kN].
+    /// Static wheel load W \[kN\].
     pub static_load_kn: f64,
-    /// Wheel radius [m].
+    /// Wheel radius \[m\].
     pub wheel_radius_m: f64,
     /// Hertz constant [GN/m^1.5]; `None` for a linear contact spring.
     pub hertz_constant_gn_per_m1_5: Option<f64>,
-    /// Largest contact force [kN].
+    /// Largest contact force \[kN\].
     pub peak_force_kn: f64,
-    /// When it occurs [ms].
+    /// When it occurs \[ms\].
     pub peak_time_ms: f64,
     /// Peak force over the static load.
     pub peak_ratio: f64,
-    /// Smallest contact force [kN].
+    /// Smallest contact force \[kN\].
     pub min_force_kn: f64,
-    /// When it occurs [ms].
+    /// When it occurs \[ms\].
     pub min_force_time_ms: f64,
     /// Number of losses of contact.
     pub loss_of_contact_count: usize,
-    /// Total time out of contact [ms].
+    /// Total time out of contact \[ms\].
     pub time_out_of_contact_ms: f64,
     /// Every loss of contact.
     pub losses_of_contact: Vec<ContactLossSummary>,
@@ -101,11 +101,11 @@ pub struct CaseSummary {
     pub impact_count: usize,
     /// Every impact.
     pub impacts: Vec<ImpactSummaryRow>,
-    /// RK4 step [µs].
+    /// RK4 step \[µs\].
     pub time_step_us: f64,
-    /// Stability limit of RK4 at the peak force [µs].
+    /// Stability limit of RK4 at the peak force \[µs\].
     pub stability_limit_us: f64,
-    /// Duration of one wheel revolution [ms].
+    /// Duration of one wheel revolution \[ms\].
     pub revolution_ms: f64,
     /// Revolutions integrated.
     pub revolutions: usize,

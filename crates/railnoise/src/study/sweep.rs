@@ -16,11 +16,11 @@ pub struct SweepPoint {
     pub defect: String,
     /// Train speed [km/h], as asked.
     pub speed_kmh: f64,
-    /// Static wheel load [kN], as asked.
+    /// Static wheel load \[kN\], as asked.
     pub load_kn: f64,
     /// The impact summary of the last revolution.
     pub summary: ImpactSummary,
-    /// The RK4 step used [s].
+    /// The RK4 step used \[s\].
     pub time_step: f64,
     /// Revolutions integrated.
     pub revolutions: usize,
@@ -28,7 +28,7 @@ pub struct SweepPoint {
     pub spectra: CaseSpectra,
 }
 
-/// Runs every case at every load [kN] and speed [km/h], in the order case × load × speed, and
+/// Runs every case at every load \[kN\] and speed [km/h], in the order case × load × speed, and
 /// calls `progress` once per point done (from any thread).
 ///
 /// Each case keeps its own `[simulation]` settings (step, revolutions); the history of the

@@ -7,17 +7,17 @@ use serde::{Deserialize, Serialize};
 /// Magnitude and phase differences of a receptance against a reference.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Mismatch {
-    /// Largest |20 lg|a/b|| [dB].
+    /// Largest |20 lg|a/b|| \[dB\].
     pub max_error_db: f64,
-    /// Root mean square of 20 lg|a/b| over the frequencies [dB].
+    /// Root mean square of 20 lg|a/b| over the frequencies \[dB\].
     pub rms_error_db: f64,
-    /// Largest |arg(a/b)| [degrees].
+    /// Largest |arg(a/b)| \[degrees\].
     pub max_phase_error_deg: f64,
-    /// Frequency of the largest magnitude error [Hz].
+    /// Frequency of the largest magnitude error \[Hz\].
     pub worst_frequency_hz: f64,
 }
 
-/// The mismatch of `a` against the reference `b`, both functions of frequency [Hz], over
+/// The mismatch of `a` against the reference `b`, both functions of frequency \[Hz\], over
 /// `frequencies_hz` (at least one).
 pub fn mismatch(
     frequencies_hz: &[f64],

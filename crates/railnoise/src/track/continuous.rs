@@ -58,17 +58,17 @@ pub enum Foundation {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrackParameters {
-    /// Rail Young's modulus E [Pa]. Table 1.
+    /// Rail Young's modulus E \[Pa\]. Table 1.
     pub rail_youngs_modulus: f64,
-    /// Rail shear modulus G [Pa]. Table 1.
+    /// Rail shear modulus G \[Pa\]. Table 1.
     pub rail_shear_modulus: f64,
     /// Rail density ρ [kg/m³]. Table 1.
     pub rail_density: f64,
     /// Rail loss factor η_r, applied to E and G [-]. Table 1.
     pub rail_loss_factor: f64,
-    /// Rail cross-section area A [m²]. Table 1.
+    /// Rail cross-section area A \[m²\]. Table 1.
     pub rail_area: f64,
-    /// Rail second moment of area for vertical bending I [m⁴]. Table 1.
+    /// Rail second moment of area for vertical bending I \[m⁴\]. Table 1.
     pub rail_second_moment_of_area: f64,
     /// Timoshenko shear coefficient κ [-]. Table 1.
     pub rail_shear_coefficient: f64,
@@ -82,7 +82,7 @@ pub struct TrackParameters {
     pub ballast_stiffness: f64,
     /// Ballast loss factor η_b [-]. Table 1.
     pub ballast_loss_factor: f64,
-    /// Sleeper spacing [m]; only sets the positions of the track decay rate. Section 3.2 text.
+    /// Sleeper spacing \[m\]; only sets the positions of the track decay rate. Section 3.2 text.
     pub sleeper_spacing: f64,
     /// Beam theory of the rail.
     #[serde(default)]

@@ -52,7 +52,7 @@ pub enum FitCriterion {
     /// 9°), which the least-squares optimum does not (a₁ +11 %): the paper's method.
     #[default]
     SanathananKoerner,
-    /// Smallest sum of squares of ln(H_fit/H) (log magnitude [Np] and phase [rad] on one
+    /// Smallest sum of squares of ln(H_fit/H) (log magnitude \[Np\] and phase \[rad\] on one
     /// scale) over the samples, by Levenberg–Marquardt from the relaxed vector fit.
     LeastSquares,
     /// Smallest largest magnitude or phase error (Lawson's iteration from the least-squares
@@ -69,7 +69,7 @@ pub struct FitOptions {
     /// What the fit minimises.
     #[serde(default)]
     pub criterion: FitCriterion,
-    /// Largest magnitude error allowed over the band [dB]; a worse fit is an error.
+    /// Largest magnitude error allowed over the band \[dB\]; a worse fit is an error.
     pub tolerance_db: f64,
 }
 
@@ -88,9 +88,9 @@ impl Default for FitOptions {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FitBand {
-    /// Lowest frequency [Hz].
+    /// Lowest frequency \[Hz\].
     pub low_hz: f64,
-    /// Highest frequency [Hz].
+    /// Highest frequency \[Hz\].
     pub high_hz: f64,
     /// Number of log-spaced samples, ends included.
     pub points: usize,
@@ -128,7 +128,7 @@ impl FitBand {
         Ok(())
     }
 
-    /// The sample frequencies [Hz], log-spaced from `low_hz` to `high_hz`.
+    /// The sample frequencies \[Hz\], log-spaced from `low_hz` to `high_hz`.
     pub fn frequencies(&self) -> Vec<f64> {
         let ratio = self.high_hz / self.low_hz;
         (0..self.points)
@@ -144,13 +144,13 @@ pub struct FitReport {
     pub poles: Vec<Complex64>,
     /// Residue of H at each pole [m/(N·s)]: H(s) = Σ rⱼ/(s − pⱼ).
     pub residues: Vec<Complex64>,
-    /// Largest |20 lg|H_fit/H|| [dB].
+    /// Largest |20 lg|H_fit/H|| \[dB\].
     pub max_error_db: f64,
-    /// Root mean square of 20 lg|H_fit/H| over the samples [dB].
+    /// Root mean square of 20 lg|H_fit/H| over the samples \[dB\].
     pub rms_error_db: f64,
-    /// Largest |arg(H_fit/H)| [degrees].
+    /// Largest |arg(H_fit/H)| \[degrees\].
     pub max_phase_error_deg: f64,
-    /// Frequency of the largest magnitude error [Hz].
+    /// Frequency of the largest magnitude error \[Hz\].
     pub worst_frequency_hz: f64,
 }
 

@@ -4,7 +4,7 @@
 //! exactly for the continuously supported rail of Fig. 5 ([`TrackParameters`]), represented by
 //! the rational function of eq. (7) ([`RationalReceptance`]), fitted to the exact receptance
 //! ([`fit_track`], [`fit_receptance`]) and realised as the state space of eq. (8b) ([`TrackStateSpace`]).
-//! [`decay`] gives the decay rates along the rail; [`TrackReceptance`] is any of these receptances in
+//! [`track_decay_rate`] and [`wave_decay_rate`] give the decay rates along the rail; [`TrackReceptance`] is any of these receptances in
 //! the frequency domain. For the noise stage, [`track_vibration`] integrates the squared rail and
 //! sleeper response along the track in closed form, and [`CoupledTrack`] adds lateral bending and
 //! torsion of the rail, giving the 2 × 2 receptance at a contact point on the head

@@ -125,7 +125,7 @@ impl RationalReceptance {
         horner_lanes(0.0, &self.numerator, omega).div(&horner_lanes(1.0, &self.denominator, omega))
     }
 
-    /// The first frequency [Hz] at which the track would give energy to the wheel rather than
+    /// The first frequency \[Hz\] at which the track would give energy to the wheel rather than
     /// take it, with Im H / |H| there; `None` for a passive track.
     ///
     /// With e^{iωt}, a passive receptance has Im H(iω) ≤ 0 at every ω (the power a harmonic

@@ -56,7 +56,7 @@ pub fn wave_sum_squared_integral(wavenumbers: &[Complex64], amplitudes: &[Comple
 /// frequency, per unit force amplitude squared (module conventions).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrackVibration {
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub frequency_hz: f64,
     /// Rail: ∫|w(x)|² dx per |F|² [m³/N²].
     pub rail_displacement: f64,

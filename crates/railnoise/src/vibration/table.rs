@@ -24,9 +24,9 @@ pub struct WheelRadiationRow {
     pub family: ModeFamily,
     /// Nodal circles.
     pub nodal_circles: u32,
-    /// The mode's natural frequency [Hz].
+    /// The mode's natural frequency \[Hz\].
     pub frequency_hz: f64,
-    /// Nominal band frequency [Hz]; the radiation is computed at its exact centre.
+    /// Nominal band frequency \[Hz\]; the radiation is computed at its exact centre.
     pub band_hz: f64,
     /// σ of the whole surface motion.
     pub sigma: f64,
@@ -50,7 +50,7 @@ pub struct WheelRadiationRow {
 pub struct ModeKey {
     /// Circumferential order n.
     pub n: u32,
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     pub frequency_hz: f64,
 }
 

@@ -55,7 +55,7 @@ pub fn lumped_wheel_receptance(wheel: &LumpedWheel, omega: f64) -> Receptance2 {
 }
 
 /// Modal velocities q̇_m [√kg·m/s] of every mode of `wheel` at `omega` [rad/s] for the force
-/// `force_on_rail` (vertical, lateral) [N] (the wheel carries its opposite).
+/// `force_on_rail` (vertical, lateral) \[N\] (the wheel carries its opposite).
 pub fn modal_velocities(
     wheel: &ModalWheel,
     omega: f64,
@@ -78,7 +78,7 @@ pub fn modal_velocities(
         .collect()
 }
 
-/// The wheel's sound power at one frequency in band `band` of the table [W]: whole, axial
+/// The wheel's sound power at one frequency in band `band` of the table \[W\]: whole, axial
 /// part, radial part.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelPower {
@@ -131,7 +131,7 @@ impl WheelRadiator {
         Ok(WheelRadiator { powers, bands_hz })
     }
 
-    /// The nominal frequencies of the table's bands [Hz].
+    /// The nominal frequencies of the table's bands \[Hz\].
     pub fn bands_hz(&self) -> &[f64] {
         &self.bands_hz
     }

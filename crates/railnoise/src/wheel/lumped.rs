@@ -19,7 +19,7 @@ pub const MAX_MASSES: usize = 8;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LumpedWheel {
-    /// Masses from the top (load) to the contact [kg].
+    /// Masses from the top (load) to the contact \[kg\].
     pub masses: Vec<f64>,
     /// Stiffness of the spring below each mass but the last [N/m].
     pub stiffnesses: Vec<f64>,
@@ -124,7 +124,7 @@ impl LumpedWheel {
         self.masses.len()
     }
 
-    /// Total mass [kg].
+    /// Total mass \[kg\].
     pub fn total_mass(&self) -> f64 {
         self.masses.iter().sum()
     }

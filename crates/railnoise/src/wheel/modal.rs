@@ -61,7 +61,7 @@ pub struct ContactShape {
 pub struct WheelMode {
     /// Circumferential order n: the number of nodal diameters.
     pub order: u32,
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     #[serde(rename = "natural_frequency_hz")]
     pub natural_frequency: f64,
     /// Modal loss factor η [-].
@@ -133,7 +133,7 @@ impl DampingRule {
 /// receptances finite.
 pub const MAX_MODE_SHAPE: f64 = 1e3;
 
-/// Highest natural frequency a modes file may hold [Hz]: a hundred times the highest band.
+/// Highest natural frequency a modes file may hold \[Hz\]: a hundred times the highest band.
 pub const MAX_NATURAL_FREQUENCY_HZ: f64 = 1e6;
 
 /// A wheel as a set of modes, from [`crate::wheel::fe::modal_analysis`] or from any FE
@@ -141,21 +141,21 @@ pub const MAX_NATURAL_FREQUENCY_HZ: f64 = 1e6;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModalWheel {
-    /// Contact point (r, z) [m].
+    /// Contact point (r, z) \[m\].
     #[serde(rename = "contact_point_m")]
     pub contact_point: [f64; 2],
-    /// Natural frequencies up to this limit were kept [Hz].
+    /// Natural frequencies up to this limit were kept \[Hz\].
     #[serde(rename = "frequency_limit_hz")]
     pub frequency_limit: f64,
-    /// Mass of the wheel itself [kg] (for information; the modes carry the dynamics).
+    /// Mass of the wheel itself \[kg\] (for information; the modes carry the dynamics).
     #[serde(rename = "wheel_mass_kg")]
     pub wheel_mass: f64,
-    /// Points (r, z) [m] of the wheel surface at which the modes' `surface_shape` is given.
+    /// Points (r, z) \[m\] of the wheel surface at which the modes' `surface_shape` is given.
     #[serde(rename = "surface_nodes_m", default)]
     pub surface_nodes: Vec<[f64; 2]>,
     /// The modes, by order and then frequency.
     pub modes: Vec<WheelMode>,
-    /// Unsprung mass moving rigidly with the bore [kg], for modes computed with the bore held
+    /// Unsprung mass moving rigidly with the bore \[kg\], for modes computed with the bore held
     /// (the default): the wheelset's rigid-body motion adds −1/(m ω²) to the radial and axial
     /// point receptances, the hub/axle contribution of a wheel on an unsprung axle. Zero for a
     /// free wheel or a hub mass already in the finite-element model.

@@ -55,7 +55,7 @@ pub struct NoiseSetup {
     pub contact_point: ContactPoint,
     /// σ of the rail per band.
     pub rail_radiation: Vec<RailRadiationRow>,
-    /// The rail section's perimeter [m].
+    /// The rail section's perimeter \[m\].
     pub rail_perimeter: f64,
     /// σ of the sleeper per band.
     pub sleeper_radiation: Vec<SleeperRadiationRow>,
@@ -77,7 +77,7 @@ pub struct NoiseSetup {
 
 impl NoiseSetup {
     /// The setup of `scenario` for the wheel `wheel` with its radiation `table` (computed
-    /// for it on `bands`, checked here) and the rail section `rail_outline` [m].
+    /// for it on `bands`, checked here) and the rail section `rail_outline` \[m\].
     ///
     /// # Errors
     /// A table that does not belong to the wheel; invalid `[track]`, `[track.lateral]`,
@@ -170,7 +170,7 @@ impl NoiseSetup {
     }
 
     /// Vertical (linearised Hertz) and lateral (Mindlin) contact stiffness at a static load
-    /// W [N] [N/m].
+    /// W \[N\] [N/m].
     ///
     /// # Errors
     /// A non-positive load.
@@ -181,7 +181,7 @@ impl NoiseSetup {
         ])
     }
 
-    /// The noise model at a static load W [N].
+    /// The noise model at a static load W \[N\].
     ///
     /// # Errors
     /// A non-positive load.
@@ -200,8 +200,8 @@ impl NoiseSetup {
         })
     }
 
-    /// Power, force and velocities per band at load W [N] for the roughness band mean squares
-    /// `roughness` [m²] on [`NoiseSetup::bands`].
+    /// Power, force and velocities per band at load W \[N\] for the roughness band mean squares
+    /// `roughness` \[m²\] on [`NoiseSetup::bands`].
     ///
     /// # Errors
     /// As [`NoiseModel::band_responses`].
@@ -210,8 +210,8 @@ impl NoiseSetup {
             .band_responses(&self.bands, roughness, self.tolerance)
     }
 
-    /// The rolling roughness per frequency band at speed V [m/s] and load W [N]: band mean
-    /// squares before and after the contact filter [m²].
+    /// The rolling roughness per frequency band at speed V [m/s] and load W \[N\]: band mean
+    /// squares before and after the contact filter \[m²\].
     ///
     /// # Errors
     /// A non-positive speed or load.

@@ -15,7 +15,7 @@ pub struct SensitivityRow {
     pub source: String,
     /// Speed [km/h].
     pub speed_kmh: f64,
-    /// Static wheel load [kN].
+    /// Static wheel load \[kN\].
     pub load_kn: f64,
     /// `contact_offset_mm` or `lateral_pad_factor`.
     pub parameter: &'static str,
@@ -25,7 +25,7 @@ pub struct SensitivityRow {
     pub levels: SoundPowerLevels,
 }
 
-/// Contact offsets of the sensitivity output [mm].
+/// Contact offsets of the sensitivity output \[mm\].
 pub const SENSITIVITY_OFFSETS_MM: [f64; 5] = [0.0, 5.0, 10.0, 15.0, 20.0];
 
 /// Factors on the lateral pad stiffness of the sensitivity output: ×0.5 … ×2, √2 apart.
@@ -78,7 +78,7 @@ pub fn sensitivity(setup: &NoiseSetup, outcome: &NoiseOutcome) -> Result<Vec<Sen
     Ok(rows)
 }
 
-/// The least-squares slope of levels [dB] against log₁₀ of speed [dB per decade of speed]:
+/// The least-squares slope of levels \[dB\] against log₁₀ of speed [dB per decade of speed]:
 /// 30 for a level rising as 30 lg V. `None` for fewer than two distinct speeds.
 pub fn slope_per_decade(speeds_kmh: &[f64], levels_db: &[f64]) -> Option<f64> {
     let x: Vec<f64> = speeds_kmh.iter().map(|v| v.log10()).collect();

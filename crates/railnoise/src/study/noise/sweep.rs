@@ -73,7 +73,7 @@ pub fn noise_sources(
 pub struct DefectRun {
     /// Which input excited the noise model.
     pub input: DefectInput,
-    /// Peak contact force [kN].
+    /// Peak contact force \[kN\].
     pub peak_force_kn: f64,
     /// Losses of contact per revolution.
     pub loss_of_contact_count: usize,
@@ -84,10 +84,10 @@ pub struct DefectRun {
 pub struct NoiseBand {
     /// The band.
     pub band: Band,
-    /// Mean square of the input before the contact filter [m²]: the rolling roughness, or
+    /// Mean square of the input before the contact filter \[m²\]: the rolling roughness, or
     /// the defect's equivalent roughness (or x₀).
     pub roughness: f64,
-    /// The same after the contact filter, as the model took it [m²]; for a defect the same.
+    /// The same after the contact filter, as the model took it \[m²\]; for a defect the same.
     pub filtered: f64,
     /// Power, force and velocities.
     pub response: BandResponse,
@@ -99,7 +99,7 @@ impl NoiseBand {
         level_db(self.roughness, Reference::Displacement)
     }
 
-    /// The contact filter over the band [dB]: 10 lg(filtered/unfiltered); 0 for a defect and
+    /// The contact filter over the band \[dB\]: 10 lg(filtered/unfiltered); 0 for a defect and
     /// where there is no input.
     pub fn contact_filter_db(&self) -> f64 {
         if self.roughness > 0.0 {
@@ -117,7 +117,7 @@ pub struct NoiseOutcome {
     pub source: String,
     /// Speed [km/h], as asked.
     pub speed_kmh: f64,
-    /// Static wheel load [kN], as asked.
+    /// Static wheel load \[kN\], as asked.
     pub load_kn: f64,
     /// For a defect: its run; `None` for a rolling roughness.
     pub defect: Option<DefectRun>,
@@ -136,15 +136,15 @@ impl NoiseOutcome {
         self.bands.iter().map(|b| b.response.power).collect()
     }
 
-    /// The input mean squares after the contact filter [m²], as the model took them.
+    /// The input mean squares after the contact filter \[m²\], as the model took them.
     pub fn filtered_input(&self) -> Vec<f64> {
         self.bands.iter().map(|b| b.filtered).collect()
     }
 }
 
-/// Every source at every load [kN] and speed [km/h], in the order source × load × speed,
+/// Every source at every load \[kN\] and speed [km/h], in the order source × load × speed,
 /// `progress` called once per time-domain run and once per spectrum. Defects run through
-/// [`sweep`] (in parallel), then every spectrum is computed in parallel.
+/// [`sweep`](crate::study::sweep) (in parallel), then every spectrum is computed in parallel.
 ///
 /// # Errors
 /// Invalid speeds or loads; a failing run; a singular interaction.

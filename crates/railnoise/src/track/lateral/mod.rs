@@ -74,9 +74,9 @@ pub use parameters::{
 #[serde(deny_unknown_fields)]
 pub struct ContactPoint {
     /// Lateral offset e of the contact from the rail's plane of symmetry, positive towards the
-    /// field side [m].
+    /// field side \[m\].
     pub lateral_offset: f64,
-    /// Height h of the contact above the shear centre [m].
+    /// Height h of the contact above the shear centre \[m\].
     pub height_above_shear_centre: f64,
 }
 

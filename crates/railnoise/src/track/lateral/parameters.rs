@@ -7,7 +7,7 @@ use super::super::TrackParameters;
 use crate::error::Result;
 use crate::units::{require_finite, require_non_negative, require_positive, Unit};
 
-/// UIC 60 second moment of area about the vertical axis (lateral bending) I_z [m⁴]:
+/// UIC 60 second moment of area about the vertical axis (lateral bending) I_z \[m⁴\]:
 /// `crates/railnoise/data/uic60_rail_section_properties.csv` (source: the rolland rail
 /// database, `rolland/database/rail/db_rail.py`, instance UIC60); the shipped outline gives
 /// 511.96e-8.
@@ -17,42 +17,42 @@ pub const UIC60_LATERAL_SECOND_MOMENT: f64 = 512.30e-8;
 /// its "vertical, lateral" pair 0.4; 0.54).
 pub const UIC60_LATERAL_SHEAR_COEFFICIENT: f64 = 0.54;
 
-/// UIC 60 St Venant torsion constant J (I_t) [m⁴]: the same CSV.
+/// UIC 60 St Venant torsion constant J (I_t) \[m⁴\]: the same CSV.
 pub const UIC60_TORSION_CONSTANT: f64 = 209.20e-8;
 
-/// UIC 60 polar moment of area about the centroid I_p = I_y + I_z [m⁴]: the same CSV.
+/// UIC 60 polar moment of area about the centroid I_p = I_y + I_z \[m⁴\]: the same CSV.
 pub const UIC60_POLAR_MOMENT: f64 = 3550.60e-8;
 
-/// UIC 60 height of the centroid above the shear centre d [m]. Derived from the shipped outline
+/// UIC 60 height of the centroid above the shear centre d \[m\]. Derived from the shipped outline
 /// (`crates/railnoise/data/uic60_rail_outline.csv`): centroid 80.9 mm above the foot; shear
 /// centre by the flange approximation for lateral shear (each horizontal strip carries shear in
 /// proportion to its share of I_z, so z_sc = ∫ z dI_z / I_z), 40.9 mm above the foot.
 pub const UIC60_CENTROID_ABOVE_SHEAR_CENTRE: f64 = 0.0400;
 
-/// UIC 60 height of the top of the head above the shear centre [m]: head top 172 mm above the
+/// UIC 60 height of the top of the head above the shear centre \[m\]: head top 172 mm above the
 /// foot in the shipped outline, less the shear centre height of
 /// [`UIC60_CENTROID_ABOVE_SHEAR_CENTRE`]; the default contact height h.
 pub const UIC60_HEAD_ABOVE_SHEAR_CENTRE: f64 = 0.1311;
 
-/// UIC 60 foot width [m]: the shipped outline (0.150 m wide at 7 mm above the foot).
+/// UIC 60 foot width \[m\]: the shipped outline (0.150 m wide at 7 mm above the foot).
 pub const UIC60_FOOT_WIDTH: f64 = 0.150;
 
 /// Lateral and torsional parameters of one rail per unit length, SI units; the vertical ones
 /// (material, area, sleeper mass, beam theory, foundation layers) are those of the
-/// [`TrackParameters`] beside them in [`CoupledTrack`].
+/// [`TrackParameters`] beside them in [`CoupledTrack`](crate::track::lateral::CoupledTrack).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LateralParameters {
-    /// Second moment of area about the vertical axis I_z [m⁴]. [`UIC60_LATERAL_SECOND_MOMENT`].
+    /// Second moment of area about the vertical axis I_z \[m⁴\]. [`UIC60_LATERAL_SECOND_MOMENT`].
     pub rail_lateral_second_moment_of_area: f64,
     /// Timoshenko shear coefficient for lateral bending κ_l [-].
     /// [`UIC60_LATERAL_SHEAR_COEFFICIENT`].
     pub rail_lateral_shear_coefficient: f64,
-    /// St Venant torsion constant J [m⁴]. [`UIC60_TORSION_CONSTANT`].
+    /// St Venant torsion constant J \[m⁴\]. [`UIC60_TORSION_CONSTANT`].
     pub rail_torsion_constant: f64,
-    /// Polar moment of area about the centroid I_p [m⁴]. [`UIC60_POLAR_MOMENT`].
+    /// Polar moment of area about the centroid I_p \[m⁴\]. [`UIC60_POLAR_MOMENT`].
     pub rail_polar_moment_of_area: f64,
-    /// Height of the centroid above the shear centre d [m]; adds A d² to the polar moment
+    /// Height of the centroid above the shear centre d \[m\]; adds A d² to the polar moment
     /// about the shear centre. [`UIC60_CENTROID_ABOVE_SHEAR_CENTRE`].
     pub centroid_above_shear_centre: f64,
     /// Lateral pad stiffness per unit length of rail [N/m²]. Assumed: 100 MN/m² (60 MN/m a

@@ -16,7 +16,7 @@ use crate::wheel::{ContactShape, DampingRule, ModalWheel, WheelMode};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModalOptions {
-    /// Keep every mode with a natural frequency below this [Hz]. Section 6.2: 6 kHz.
+    /// Keep every mode with a natural frequency below this \[Hz\]. Section 6.2: 6 kHz.
     #[serde(rename = "frequency_limit_hz")]
     pub frequency_limit: f64,
     /// Highest circumferential order N; orders 0 … N are computed.

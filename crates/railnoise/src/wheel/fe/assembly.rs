@@ -23,7 +23,7 @@ pub struct SectionMatrices {
     pub order: u32,
     /// Stiffness K [N/m].
     pub stiffness: SparseColMat<usize, f64>,
-    /// Consistent mass M [kg].
+    /// Consistent mass M \[kg\].
     pub mass: SparseColMat<usize, f64>,
 }
 

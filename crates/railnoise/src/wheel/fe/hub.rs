@@ -22,7 +22,7 @@ pub enum HubBoundary {
     /// not rotate (its rotational inertia with the other wheel 1.5 m away is large), and it
     /// cannot deform with n ≥ 2, so the bore is fixed for those orders.
     Mass {
-        /// Mass moving rigidly with the bore, not counting this wheel [kg]: typically half
+        /// Mass moving rigidly with the bore, not counting this wheel \[kg\]: typically half
         /// the wheelset less the wheel (the paper's M_w = 600 kg per wheel, Fig. 7, includes
         /// the wheel).
         mass: f64,

@@ -9,7 +9,7 @@ use crate::units::{require_between, require_positive, Unit};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Material {
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub young_modulus: f64,
     /// Poisson's ratio ν [-].
     pub poisson_ratio: f64,

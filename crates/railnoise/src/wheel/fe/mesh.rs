@@ -12,7 +12,7 @@ use crate::wheel::fe::element::{self, NODES};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Mesh {
-    /// Node coordinates (r, z) [m].
+    /// Node coordinates (r, z) \[m\].
     pub nodes: Vec<[f64; 2]>,
     /// Node indices of each element.
     pub elements: Vec<[usize; NODES]>,
@@ -92,7 +92,7 @@ impl Mesh {
         Ok(())
     }
 
-    /// Volume of the solid of revolution of the meshed section, 2π ∫ r dr dz [m³].
+    /// Volume of the solid of revolution of the meshed section, 2π ∫ r dr dz \[m³\].
     pub fn volume(&self) -> f64 {
         (0..self.elements.len())
             .map(|e| {

@@ -22,14 +22,14 @@ use crate::wheel::fe::triangulation::Triangulation;
 /// More elements than this signals an element size far too small for the section.
 pub const MAX_ELEMENTS: usize = 200_000;
 
-/// About how many elements [`mesh`] makes of `section` at `element_size` [m]: three
+/// About how many elements [`mesh`] makes of `section` at `element_size` \[m\]: three
 /// quadrilaterals per lattice triangle of area (√3/4) (2 · element_size)².
 pub fn estimated_elements(section: &SectionPolygon, element_size: f64) -> f64 {
     let spacing = 2.0 * element_size;
     3.0 * section.area() / (3f64.sqrt() / 4.0 * spacing * spacing)
 }
 
-/// Meshes `section` with quadrilaterals whose edges are about `element_size` [m] long.
+/// Meshes `section` with quadrilaterals whose edges are about `element_size` \[m\] long.
 ///
 /// # Errors
 /// Those of [`SectionPolygon::validate`]; [`Error::OutOfRange`] for an element size that is

@@ -5,7 +5,7 @@
 //! and consistent mass ([`assemble`]) with the hub condition ([`HubBoundary`]) → every mode
 //! below the frequency limit ([`modal_analysis`]) → a [`crate::wheel::ModalWheel`].
 //! Orders decouple exactly for an axisymmetric wheel; the two orientations of each n ≥ 1
-//! mode share one eigenproblem and are stored once (conventions in [`crate::wheel::modal`]).
+//! mode share one eigenproblem and are stored once (conventions in [`crate::wheel::ModalWheel`]).
 //!
 //! ```
 //! use railnoise::wheel::fe::{mesh, modal_analysis, Material, ModalOptions, WheelSection};

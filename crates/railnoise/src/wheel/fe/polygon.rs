@@ -13,10 +13,10 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SectionPolygon {
-    /// Vertices (r, z) [m] in order around the outline, either sense, the first not repeated
+    /// Vertices (r, z) \[m\] in order around the outline, either sense, the first not repeated
     /// at the end. All at r > 0: a wheel has a bore.
     pub vertices: Vec<[f64; 2]>,
-    /// Nominal wheel/rail contact point (r, z) [m]; must lie on the outline.
+    /// Nominal wheel/rail contact point (r, z) \[m\]; must lie on the outline.
     pub contact_point: [f64; 2],
 }
 
@@ -182,7 +182,7 @@ impl SectionPolygon {
         Ok(())
     }
 
-    /// Largest extent of the outline in r or z [m]; the length scale for tolerances.
+    /// Largest extent of the outline in r or z \[m\]; the length scale for tolerances.
     pub fn size(&self) -> f64 {
         let (lo, hi) = bounding_box(&self.vertices);
         (hi[0] - lo[0]).max(hi[1] - lo[1])
@@ -199,12 +199,12 @@ impl SectionPolygon {
             )
     }
 
-    /// Area of the cross-section [m²].
+    /// Area of the cross-section \[m²\].
     pub fn area(&self) -> f64 {
         signed_area(&self.vertices).abs()
     }
 
-    /// Volume of the solid of revolution, 2π ∫ r dA (Pappus) [m³].
+    /// Volume of the solid of revolution, 2π ∫ r dA (Pappus) \[m³\].
     pub fn volume(&self) -> f64 {
         let first_moment: f64 = edges(&self.vertices)
             .map(|(p, q)| (p[0] + q[0]) * (p[0] * q[1] - q[0] * p[1]))

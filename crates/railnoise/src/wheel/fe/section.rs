@@ -23,33 +23,33 @@ const FILLET_SEGMENTS: usize = 4;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WheelSection {
-    /// Tread (rolling) radius at the taping line [m].
+    /// Tread (rolling) radius at the taping line \[m\].
     pub tread_radius: f64,
-    /// Axial width of the rim [m].
+    /// Axial width of the rim \[m\].
     pub rim_width: f64,
-    /// Radial depth of the rim below the tread [m].
+    /// Radial depth of the rim below the tread \[m\].
     pub rim_depth: f64,
-    /// Distance from the back (flange-side) face of the rim to the taping line [m].
+    /// Distance from the back (flange-side) face of the rim to the taping line \[m\].
     pub taping_line_offset: f64,
-    /// Height of the flange above the tread [m]; 0 for no flange.
+    /// Height of the flange above the tread \[m\]; 0 for no flange.
     pub flange_height: f64,
-    /// Axial width of the flange where it meets the tread [m].
+    /// Axial width of the flange where it meets the tread \[m\].
     pub flange_root_width: f64,
-    /// Axial width of the flange at its tip [m].
+    /// Axial width of the flange at its tip \[m\].
     pub flange_tip_width: f64,
-    /// Axial thickness of the web [m].
+    /// Axial thickness of the web \[m\].
     pub web_thickness: f64,
-    /// Axial position of the web mid-plane relative to the taping line [m].
+    /// Axial position of the web mid-plane relative to the taping line \[m\].
     pub web_offset: f64,
-    /// Radius of the hub bore (the axle's wheel seat) [m].
+    /// Radius of the hub bore (the axle's wheel seat) \[m\].
     pub hub_bore_radius: f64,
-    /// Outer radius of the hub, where the web starts [m].
+    /// Outer radius of the hub, where the web starts \[m\].
     pub hub_outer_radius: f64,
-    /// Axial width (length) of the hub [m].
+    /// Axial width (length) of the hub \[m\].
     pub hub_width: f64,
-    /// Axial position of the hub mid-width relative to the taping line [m].
+    /// Axial position of the hub mid-width relative to the taping line \[m\].
     pub hub_offset: f64,
-    /// Radius of the fillets where the web meets hub and rim [m]; 0 for sharp corners.
+    /// Radius of the fillets where the web meets hub and rim \[m\]; 0 for sharp corners.
     pub fillet_radius: f64,
 }
 
