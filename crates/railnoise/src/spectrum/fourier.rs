@@ -84,7 +84,7 @@ fn transform_cost(length: usize) -> f64 {
 fn transform_lengths(records: &[usize], lines: usize, n: usize) -> Vec<Option<usize>> {
     let own: Vec<Option<usize>> = records
         .iter()
-        .map(|&m| Some(chirp::length(m, lines)).filter(|&l| prefers_chirp(l, n)))
+        .map(|&m| Some(chirp::length(m, lines, n)).filter(|&l| prefers_chirp(l, n)))
         .collect();
     // An empty record costs nothing, whatever its length.
     let chirped = |i: &usize| records[*i] > 0 && own[*i].is_some();
@@ -92,7 +92,7 @@ fn transform_lengths(records: &[usize], lines: usize, n: usize) -> Vec<Option<us
     let Some(longest) = sharing.iter().map(|&i| records[i]).max() else {
         return own;
     };
-    let shared = chirp::length(longest, lines);
+    let shared = chirp::length(longest, lines, n);
     let apart: f64 = (sharing.iter())
         .filter_map(|&i| own[i])
         .map(|l| 3.0 * transform_cost(l))
