@@ -143,6 +143,11 @@ impl pulp::WithSimd for TailLines<'_> {
     }
 }
 
+/// A mode's amplification over the whole tail, |zᵢ^{N − k_s}|, below which its geometric sums
+/// leave out their last term: 2⁻⁶⁰, a hundredth of the rounding of the 1 it is taken from.
+/// Every mode of a revolution at 10 km/h is below it (the slowest, 88 s⁻¹ over 1 s, at 10⁻³⁸).
+const DIED_OUT: f64 = 8.673617379884035e-19;
+
 /// The phasors w^m and w^{m·len} of a block of lines, real and imaginary parts apart.
 struct Phasors {
     re: Vec<f64>,
@@ -169,7 +174,7 @@ impl Phasors {
     }
 
     /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's sum (its real and imaginary
-    /// parts).
+    /// parts): a/(1 − z w^m) where z_len has [`DIED_OUT`].
     #[inline(always)]
     fn add_geometric_sums(
         &self,
@@ -182,6 +187,19 @@ impl Phasors {
         let (re, im) = (&self.re[..lines], &self.im[..lines]);
         let (len_re, len_im) = (&self.len_re[..lines], &self.len_im[..lines]);
         let (sum_re, sum_im) = (&mut sum_re[..lines], &mut sum_im[..lines]);
+        if z_len.norm_sqr() < DIED_OUT * DIED_OUT {
+            // a / (1 − z w^m): the mode is gone by the end of the revolution.
+            for i in 0..lines {
+                let (den_re, den_im) = (
+                    1.0 - (z.re * re[i] - z.im * im[i]),
+                    -(z.re * im[i] + z.im * re[i]),
+                );
+                let scale = 1.0 / (den_re * den_re + den_im * den_im);
+                sum_re[i] += (a.re * den_re + a.im * den_im) * scale;
+                sum_im[i] += (a.im * den_re - a.re * den_im) * scale;
+            }
+            return;
+        }
         for i in 0..lines {
             let (num_re, num_im) = (
                 1.0 - (z_len.re * len_re[i] - z_len.im * len_im[i]),
@@ -254,6 +272,33 @@ mod tests {
             assert!(
                 (lines[m] - exact).norm() <= 1e-10 * exact.norm().max(1.0),
                 "line {m}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_mode_gone_by_the_end_leaves_out_its_last_term_to_rounding() {
+        // 0.98^2200 = 5e-20 over the tail of 2 200 samples; no load, so that the lines are
+        // the modes' alone.
+        let z = Complex64::from_polar(0.98, 0.03);
+        let a = Complex64::new(3.0, -2.0);
+        let tail = SettledTail::new(800, 3_000, 0.0, vec![(a, z), (a.conj(), z.conj())]);
+        assert!(tail.decays()[0].norm() < DIED_OUT);
+        let lines = tail.force_dft_lines(1_200);
+        let n = tail.samples;
+        for m in [0, 1, 17, 511, 1_199] {
+            let direct: Complex64 = (tail.start..n)
+                .map(|k| {
+                    tail.force(k) * Complex64::from_polar(1.0, -TAU * (m * k % n) as f64 / n as f64)
+                })
+                .sum();
+            // Rounding: the phasors stepped by up to 511 products, 1e-13 of the sum of the
+            // terms' sizes (some 200; 3e-14 of it is the largest error found).
+            let sizes: f64 = (tail.start..n).map(|k| tail.force(k).abs()).sum();
+            assert!(
+                (lines[m] - direct).norm() < 1e-13 * sizes,
+                "line {m}: {} vs {direct}",
+                lines[m]
             );
         }
     }
