@@ -281,13 +281,14 @@ impl LineSpectrum {
         });
         let lengths = transform_lengths(&trimmed.map(<[f64]>::len), count, n);
         let zero = Complex64::new(0.0, 0.0);
+        let mut transforms: [Vec<Complex64>; S] = std::array::from_fn(|i| match lengths[i] {
+            Some(l) => chirp::first_lines(trimmed[i], n, count, l),
+            None => whole_period_lines(trimmed[i], n, count),
+        });
+        let mut lines: Vec<&mut [Complex64]> = transforms.iter_mut().map(|t| &mut t[..]).collect();
+        kinks::correct_records(&mut lines, n, period, &records.map(|r| r.kinks));
         let spectra = std::array::from_fn(|i| {
-            let recorded = trimmed[i];
-            let mut transform = match lengths[i] {
-                Some(l) => chirp::first_lines(recorded, n, count, l),
-                None => whole_period_lines(recorded, n, count),
-            };
-            kinks::correct_lines(&mut transform, n, period, records[i].kinks);
+            let mut transform = std::mem::take(&mut transforms[i]);
             let tail = records[i].tail;
             let rest = |m: usize| tail.get(m).copied().unwrap_or(zero);
             // In place: a point's lines are some 10⁴ a spectrum at low speed, and a fresh

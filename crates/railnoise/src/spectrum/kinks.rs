@@ -47,78 +47,124 @@ pub struct SlopeJump {
 /// Corrects lines 0 … of an N-point discrete Fourier transform X_m = Σ x_k e^{−2πimk/N} of
 /// the samples of one period T for the kinks: adds α (N c_m/α − S_m) of each (module docs),
 /// which is the transform of the samples less each kink's α B₂ plus α B₂'s exact lines.
+#[cfg(test)]
 pub(crate) fn correct_lines(
     transform: &mut [Complex64],
     samples: usize,
     period: f64,
     kinks: &[SlopeJump],
 ) {
-    let n = samples as f64;
-    for kink in kinks {
-        let alpha = -0.5 * kink.jump * period;
-        let phase = (kink.time / period).rem_euclid(1.0);
-        let first = ((phase * n).ceil() as usize).min(samples);
-        let sigma = first as f64 - phase * n;
-        let first = first % samples;
-        if let Some(mean) = transform.first_mut() {
-            *mean -= alpha * bernoulli_2(sigma) / n;
-        }
-        let kink = Kink {
-            exact: alpha * n / (2.0 * PI * PI),
-            sampled: alpha * 2.0 / n,
-            sigma,
-        };
-        // e^{−2πimφ}, e^{−iπm/N} and w^{m k₀} at line m, exactly.
-        let phasors = |m: usize| {
-            [
-                Complex64::from_polar(1.0, -TAU * (m as f64 * phase).fract()),
-                Complex64::from_polar(1.0, -PI * (m % (2 * samples)) as f64 / n),
-                Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
-            ]
-        };
-        // Lines side by side: the phasors of a chunk are its first line's times fixed powers,
-        // so that only one product per chunk and phasor is chained from line to line.
-        let lanes: [[Complex64; 3]; LANES] = std::array::from_fn(phasors);
-        let powers = [0, 1, 2].map(|i| Lanes::of(|j| lanes[j][i]));
-        let stride = phasors(LANES);
-        pulp::Arch::new().dispatch(Lines {
-            transform: &mut *transform,
-            kink: &kink,
-            phasors: &phasors,
-            powers: &powers,
-            stride: &stride,
-        });
+    correct_records(&mut [transform], samples, period, &[kinks]);
+}
+
+/// [`correct_lines`] of several transforms of one period, of as many lines each, each with its
+/// kinks. A kink's correction is α times one of its time alone, so records with kinks at the
+/// same times (the force and x₀ of a revolution, at x₀'s) share its evaluation.
+pub(crate) fn correct_records(
+    transforms: &mut [&mut [Complex64]],
+    samples: usize,
+    period: f64,
+    kinks: &[&[SlopeJump]],
+) {
+    let mut times: Vec<f64> = kinks
+        .iter()
+        .flat_map(|k| k.iter().map(|j| j.time))
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    for time in times {
+        // Each record's α = −JT/2 of its jump at this time (zero without one).
+        let alphas: Vec<f64> = (kinks.iter())
+            .map(|list| {
+                list.iter()
+                    .filter(|j| j.time == time)
+                    .map(|j| j.jump)
+                    .sum::<f64>()
+            })
+            .map(|jump| -0.5 * jump * period)
+            .collect();
+        correct_at(transforms, samples, period, time, &alphas);
     }
 }
 
+/// Adds the correction of a kink at `time` of each record's α (module docs) to its lines.
+fn correct_at(
+    transforms: &mut [&mut [Complex64]],
+    samples: usize,
+    period: f64,
+    time: f64,
+    alphas: &[f64],
+) {
+    let n = samples as f64;
+    let phase = (time / period).rem_euclid(1.0);
+    let first = ((phase * n).ceil() as usize).min(samples);
+    let sigma = first as f64 - phase * n;
+    let first = first % samples;
+    for (transform, alpha) in transforms.iter_mut().zip(alphas) {
+        if let Some(mean) = transform.first_mut() {
+            *mean -= alpha * bernoulli_2(sigma) / n;
+        }
+    }
+    let kink = Kink {
+        exact: n / (2.0 * PI * PI),
+        sampled: 2.0 / n,
+        sigma,
+    };
+    // e^{−2πimφ}, e^{−iπm/N} and w^{m k₀} at line m, exactly.
+    let phasors = |m: usize| {
+        [
+            Complex64::from_polar(1.0, -TAU * (m as f64 * phase).fract()),
+            Complex64::from_polar(1.0, -PI * (m % (2 * samples)) as f64 / n),
+            Complex64::from_polar(1.0, -TAU * ((m * first) % samples) as f64 / n),
+        ]
+    };
+    // Lines side by side: the phasors of a chunk are its first line's times fixed powers,
+    // so that only one product per chunk and phasor is chained from line to line.
+    let lanes: [[Complex64; 3]; LANES] = std::array::from_fn(phasors);
+    let powers = [0, 1, 2].map(|i| Lanes::of(|j| lanes[j][i]));
+    let stride = phasors(LANES);
+    pulp::Arch::new().dispatch(Lines {
+        transforms,
+        alphas,
+        kink: &kink,
+        phasors: &phasors,
+        powers: &powers,
+        stride: &stride,
+    });
+}
+
 /// The lines of one kink's correction, as an operation compiled for each instruction set.
-struct Lines<'a, F> {
-    transform: &'a mut [Complex64],
+struct Lines<'a, 'b, F> {
+    transforms: &'a mut [&'b mut [Complex64]],
+    alphas: &'a [f64],
     kink: &'a Kink,
     phasors: &'a F,
     powers: &'a [Lanes; 3],
     stride: &'a [Complex64; 3],
 }
 
-impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
+impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, '_, F> {
     type Output = ();
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _: S) {
-        for (b, block) in self.transform.chunks_mut(BLOCK).enumerate() {
-            let mut base = (self.phasors)(b * BLOCK);
-            for (c, chunk) in block.chunks_mut(LANES).enumerate() {
+        let count = self.transforms.first().map_or(0, |t| t.len());
+        for block in (0..count).step_by(BLOCK) {
+            let mut base = (self.phasors)(block);
+            for first in (block..count.min(block + BLOCK)).step_by(LANES) {
                 let [line_phase, half, start] = &self.powers;
                 let (line_phase, half, start) = (
                     line_phase.times(base[0]),
                     half.times(base[1]),
                     start.times(base[2]),
                 );
-                let first = b * BLOCK + c * LANES;
                 let correction = self.kink.correction(first, &line_phase, &half, &start);
-                let skip = usize::from(first == 0);
-                for (j, line) in chunk.iter_mut().enumerate().skip(skip) {
-                    *line += correction.get(j);
+                let (skip, width) = (usize::from(first == 0), LANES.min(count - first));
+                for (transform, &alpha) in self.transforms.iter_mut().zip(self.alphas) {
+                    let chunk = &mut transform[first..first + width];
+                    for (j, line) in chunk.iter_mut().enumerate().skip(skip) {
+                        *line += alpha * correction.get(j);
+                    }
                 }
                 for (phasor, step) in base.iter_mut().zip(self.stride) {
                     *phasor *= step;
@@ -128,7 +174,7 @@ impl<F: Fn(usize) -> [Complex64; 3]> pulp::WithSimd for Lines<'_, F> {
     }
 }
 
-/// One kink's factors in the lines: α N/(2π²), 2α/N and σ.
+/// One kink's factors in the lines for α = 1: N/(2π²), 2/N and σ.
 struct Kink {
     exact: f64,
     sampled: f64,
@@ -250,6 +296,34 @@ mod tests {
                     exact - sample
                 );
             }
+        }
+    }
+
+    #[test]
+    fn records_sharing_kink_times_are_corrected_as_each_alone() {
+        let (period, n) = (0.8, 2_000);
+        let at = |time: f64, jump: f64| SlopeJump { time, jump };
+        let force = [at(0.1, 3.0), at(0.3, -6.0), at(0.55, 3.0)];
+        let input = [at(0.1, -1e-3), at(0.3, 2e-3)];
+        let start: Vec<Complex64> = (0..700).map(|m| Complex64::new(m as f64, 1.0)).collect();
+        let (mut together_f, mut together_x) = (start.clone(), start.clone());
+        correct_records(
+            &mut [&mut together_f, &mut together_x],
+            n,
+            period,
+            &[&force, &input],
+        );
+        let (mut alone_f, mut alone_x) = (start.clone(), start);
+        correct_lines(&mut alone_f, n, period, &force);
+        correct_lines(&mut alone_x, n, period, &input);
+        for m in 0..700 {
+            // Corrections up to 3 × 0.4 × 2000/(2π²) = 120, α times the unit one or not:
+            // rounding of some 1e-16 × 120 × 3 kinks.
+            assert!(
+                (together_f[m] - alone_f[m]).norm() < 1e-12,
+                "force line {m}"
+            );
+            assert!((together_x[m] - alone_x[m]).norm() < 1e-12, "x0 line {m}");
         }
     }
 
