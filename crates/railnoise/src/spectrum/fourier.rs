@@ -575,4 +575,33 @@ mod tests {
         assert_eq!(all, spectrum.truncated(1e9));
         assert_eq!(all.lines.len(), spectrum.lines.len());
     }
+
+    #[test]
+    fn the_chirp_of_the_decimated_record_has_the_lines_of_the_whole_period() {
+        // An impact-like record: 3 000 samples of a load with a decaying oscillation, in a
+        // period of 23 520 (zero after them), to lines below 0.049 cycles a sample, which the
+        // chirp takes decimated by 4.
+        let (n, lines) = (23_520, 1_152);
+        let record: Vec<f64> = (0..3_000)
+            .map(|k| 1e5 + 3e4 * (-(k as f64) / 400.0).exp() * (0.11 * k as f64).sin())
+            .collect();
+        assert_eq!(chirp::decimation(n, lines), 4);
+        let l = chirp::length(record.len(), lines, n);
+        assert!(prefers_chirp(l, n));
+        let chirped = chirp::first_lines(&record, n, lines, l);
+        let whole = whole_period_lines(&record, n, lines);
+        // The filter's passband (within 3e-10 of 1 at these lines); its stopband (2e-10) times
+        // the record's content at the 3 aliases, at most its total variation (the jumps from
+        // and to zero included) over |2 sin(θ/2)| ≥ 2 sin(π (1/4 − 0.049)) = 1.18; rounding,
+        // 1e-13 of Σ|x|.
+        let variation: f64 = (record.windows(2).map(|w| (w[1] - w[0]).abs()).sum::<f64>())
+            + record[0].abs()
+            + record[record.len() - 1].abs();
+        let aliases = 3.0 * 2e-10 * variation / 1.18;
+        let rounding = 1e-13 * record.iter().map(|x| x.abs()).sum::<f64>();
+        for (m, (c, w)) in chirped.iter().zip(&whole).enumerate() {
+            let bound = 3e-10 * w.norm() + aliases + rounding;
+            assert!((c - w).norm() < bound, "line {m}: {c} vs {w}");
+        }
+    }
 }
