@@ -97,12 +97,13 @@ fn sweep_keeping(
             prepared.push((loaded, load_kn, simulator));
         }
     }
-    // Run a speed's loads one after the other: they share the revolution's count of steps, so
-    // the spectra's transform plans, chirp and filter kept per thread serve them all. The
-    // points are returned case by case, load by load, speed by speed.
-    let (loads, speeds) = (loads_kn.len(), speeds_kmh.len());
-    let points: Vec<(usize, &Case, &Simulator, f64, f64)> = (0..cases.len())
-        .flat_map(|c| (0..speeds).flat_map(move |s| (0..loads).map(move |l| (c, s, l))))
+    // Run a speed's cases and loads one after the other: they share the revolution's count of
+    // steps, so the spectra's transform plans, chirp values, line factors and (where the
+    // records' lengths agree) filter kept per thread serve them all. The points are returned
+    // case by case, load by load, speed by speed.
+    let (cases_len, loads, speeds) = (cases.len(), loads_kn.len(), speeds_kmh.len());
+    let points: Vec<(usize, &Case, &Simulator, f64, f64)> = (0..speeds)
+        .flat_map(|s| (0..cases_len).flat_map(move |c| (0..loads).map(move |l| (c, s, l))))
         .map(|(c, s, l)| {
             let (case, load_kn, simulator) = &prepared[c * loads + l];
             let returned_at = (c * loads + l) * speeds + s;
