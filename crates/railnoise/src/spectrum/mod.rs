@@ -46,6 +46,7 @@ mod kinks;
 pub(crate) mod lanes;
 mod levels;
 mod table;
+mod transform;
 mod weighting;
 
 pub use adaptive::{band_mean, band_means, Peak};
