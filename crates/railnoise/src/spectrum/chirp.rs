@@ -123,7 +123,7 @@ fn bessel_i0(x: f64) -> f64 {
     sum
 }
 
-/// The filter's half width P and its first decimated sample's index j₀ = −⌊P/D⌋.
+/// The filter's half width P and ⌊P/D⌋, minus the index j₀ of the first decimated sample.
 fn reach(decimation: usize) -> (usize, usize) {
     let half = if decimation == 1 { 0 } else { HALF_TAPS };
     (half, half / decimation)
@@ -176,22 +176,6 @@ pub(crate) fn first_lines(
     let d = decimation(samples, k);
     CHIRP.with(|cell| {
         let (planner, buffers) = &mut *cell.borrow_mut();
-        if buffers.taps_of != d {
-            buffers.taps = taps(d);
-            buffers.taps_of = d;
-        }
-        let Buffers {
-            padded,
-            decimated,
-            taps,
-            ..
-        } = buffers;
-        decimate(recorded, taps, d, padded, decimated);
-        let m = buffers.decimated.len();
-        debug_assert!(l >= m + k - 1, "{l} points for {m} samples and {k} lines");
-        // The inverse transform is the forward one of the conjugate, conjugated: one plan per
-        // length, whose twiddles (16 bytes a point) are fresh pages the first time.
-        let forward = planner.plan_fft_forward(l);
         let Buffers {
             signal,
             chirp,
@@ -200,10 +184,22 @@ pub(crate) fn first_lines(
             filter_key,
             lines: factors,
             lines_key,
+            padded,
             decimated,
+            taps: low_pass,
+            taps_of,
             scratch,
-            ..
         } = buffers;
+        if *taps_of != d {
+            *low_pass = taps(d);
+            *taps_of = d;
+        }
+        decimate(recorded, low_pass, d, padded, decimated);
+        let m = decimated.len();
+        debug_assert!(l >= m + k - 1, "{l} points for {m} samples and {k} lines");
+        // The inverse transform is the forward one of the conjugate, conjugated: one plan per
+        // length, whose twiddles (16 bytes a point) are fresh pages the first time.
+        let forward = planner.plan_fft_forward(l);
         scratch.resize(forward.get_inplace_scratch_len(), Complex64::new(0.0, 0.0));
         // Records of up to L − K + 1 samples fit; the filter covers them all.
         let longest = l + 1 - k;
