@@ -318,8 +318,9 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         }
         let load = self.simulator.system.static_load;
         let long = m as f64 * h;
-        let kink_ahead = (self.breakpoints.get(state.next_break))
-            .is_some_and(|&distance| distance / self.grid.speed < t + long + 1e-9 * h);
+        // After the last defect (of a revolution it does not wrap round), a kink not yet
+        // stepped onto is the defect's end, at t.
+        let kink_ahead = state.next_break < self.breakpoints.len();
         let near_loss = start.force < LONG_STEP_FORCE_FLOOR * load;
         if k + m > self.grid.steps_per_revolution || kink_ahead || near_loss {
             return Ok(false);
