@@ -190,10 +190,7 @@ impl Phasors {
         if z_len.norm_sqr() < DIED_OUT * DIED_OUT {
             // a / (1 − z w^m): the mode is gone by the end of the revolution.
             for i in 0..lines {
-                let (den_re, den_im) = (
-                    1.0 - (z.re * re[i] - z.im * im[i]),
-                    -(z.re * im[i] + z.im * re[i]),
-                );
+                let (den_re, den_im) = one_minus_product(z, re[i], im[i]);
                 let scale = 1.0 / (den_re * den_re + den_im * den_im);
                 sum_re[i] += (a.re * den_re + a.im * den_im) * scale;
                 sum_im[i] += (a.im * den_re - a.re * den_im) * scale;
@@ -201,20 +198,20 @@ impl Phasors {
             return;
         }
         for i in 0..lines {
-            let (num_re, num_im) = (
-                1.0 - (z_len.re * len_re[i] - z_len.im * len_im[i]),
-                -(z_len.re * len_im[i] + z_len.im * len_re[i]),
-            );
-            let (den_re, den_im) = (
-                1.0 - (z.re * re[i] - z.im * im[i]),
-                -(z.re * im[i] + z.im * re[i]),
-            );
+            let (num_re, num_im) = one_minus_product(z_len, len_re[i], len_im[i]);
+            let (den_re, den_im) = one_minus_product(z, re[i], im[i]);
             let (top_re, top_im) = (a.re * num_re - a.im * num_im, a.re * num_im + a.im * num_re);
             let scale = 1.0 / (den_re * den_re + den_im * den_im);
             sum_re[i] += (top_re * den_re + top_im * den_im) * scale;
             sum_im[i] += (top_im * den_re - top_re * den_im) * scale;
         }
     }
+}
+
+/// 1 − z w for a unit phasor w = re + i im, as its real and imaginary parts.
+#[inline(always)]
+fn one_minus_product(z: Complex64, re: f64, im: f64) -> (f64, f64) {
+    (1.0 - (z.re * re - z.im * im), -(z.re * im + z.im * re))
 }
 
 /// The amplification of a mode of rate λ over one RK4 step h: the Taylor polynomial of e^{λh}
