@@ -38,6 +38,23 @@ impl Cubic {
         }
     }
 
+    /// Whether the cubic through two knots stays below zero over their whole interval, with
+    /// a margin over the rounding of its evaluation, so that [`Cubic::zero_crossings`] would
+    /// find none.
+    ///
+    /// On s in [0, 1] the cubic is y₀ h₀₀ + y₁ h₀₁ + m₀ h₁₀ + m₁ h₁₁ with h₀₀ + h₀₁ = 1, both
+    /// in [0, 1], 0 ≤ h₁₀ ≤ 4/27 and −4/27 ≤ h₁₁ ≤ 0 (m = rate × span), so it is at most
+    /// max(y₀, y₁) + (4/27)(max(m₀, 0) + max(−m₁, 0)). Horner's rule on coefficients formed
+    /// from y and m errs by a few ulp of at most 10 (|y₀| + |y₁| + |m₀| + |m₁|); the margin,
+    /// 10⁻¹² of that sum, is a thousand times more.
+    pub(crate) fn stays_below_zero(a: Knot, b: Knot) -> bool {
+        let span = b.time - a.time;
+        let (m0, m1) = (a.rate * span, b.rate * span);
+        let bound = a.value.max(b.value) + 4.0 / 27.0 * (m0.max(0.0) + (-m1).max(0.0));
+        let size = a.value.abs() + b.value.abs() + m0.abs() + m1.abs();
+        bound < -1e-12 * size
+    }
+
     /// The value at a time within the interval.
     pub(crate) fn at(&self, time: f64) -> f64 {
         self.value_at((time - self.start) / self.span)
@@ -152,5 +169,40 @@ mod tests {
         assert!((t_max - expected).abs() < 1e-12, "{t_max}");
         assert!((v_max - f(t_max).0).abs() < 1e-12);
         assert!(cubic.minimum().1 <= f(1.0).0);
+    }
+
+    /// The bound of `stays_below_zero` against the cubic itself, sampled finely, for knots
+    /// below zero with rates of either sign: never says "below" of a cubic that reaches zero,
+    /// and is not so loose that it refuses every cubic that does not.
+    #[test]
+    fn a_cubic_said_to_stay_below_zero_does() {
+        let (mut below, mut tried) = (0, 0);
+        for i in 0..40 {
+            for j in 0..40 {
+                let a = Knot {
+                    time: 1.0,
+                    value: -1.0,
+                    rate: -20.0 + i as f64,
+                };
+                let b = Knot {
+                    time: 1.5,
+                    value: -0.3,
+                    rate: -20.0 + j as f64,
+                };
+                let cubic = Cubic::new(a, b);
+                let highest = (0..=1000)
+                    .map(|k| cubic.value_at(k as f64 / 1000.0))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                tried += 1;
+                if Cubic::stays_below_zero(a, b) {
+                    below += 1;
+                    assert!(highest < 0.0, "rates {} {}: {highest}", a.rate, b.rate);
+                    assert!(cubic.zero_crossings().is_empty());
+                }
+            }
+        }
+        // A cubic that falls from its start (rate ≤ 0) and rises into its end (rate ≥ 0) is
+        // bounded by its larger end, −0.3: those 21 × 20 pairs of the 1 600 at least.
+        assert!(below >= 420, "{below} of {tried}");
     }
 }

@@ -83,7 +83,13 @@ impl ImpactMonitor {
             && sample.force >= self.minimum.1
             && (previous.force_rate > 0.0) == (sample.force_rate > 0.0)
             && (previous.force_rate < 0.0) == (sample.force_rate < 0.0);
-        if !quiet {
+        // Out of contact at both ends, and the compression's cubic cannot reach zero between
+        // them: no crossing, no force, nothing to note (most steps of a loss of contact).
+        let apart = self.started
+            && previous.compression <= 0.0
+            && sample.compression <= 0.0
+            && Cubic::stays_below_zero(previous.compression_knot(), sample.compression_knot());
+        if !(quiet || apart) {
             self.look_closer(previous, sample);
         }
     }
