@@ -5,6 +5,11 @@
 //! once over a [`Shape`]: for the common wheel/track sizes the numbers of masses and track
 //! states are compile-time constants, so that the loops unroll; any other size runs through
 //! the same code with run-time bounds.
+//!
+//! Products that are added are `f64::mul_add`, rounded once: a fused instruction in the run's
+//! dispatch to AVX2 and FMA (`interaction::revolution`), the same bits elsewhere. Each takes
+//! an instruction and a rounding out of a product and a sum, and shortens the chain of
+//! dependent operations through a step's four stages.
 
 use crate::interaction::{CoupledSystem, MAX_TRACK_ORDER};
 use crate::wheel::MAX_MASSES;
@@ -212,10 +217,16 @@ impl<S: Shape, L: Law> Kernel<S, L> {
     /// The contact quantities in state y under the input x₀.
     #[inline(always)]
     pub(crate) fn contact(&self, y: &S::State, x0: f64) -> ContactState {
+        let n = self.shape.masses();
+        let compression = y.as_ref()[n - 1] - self.rail(y.as_ref(), n) - x0;
+        self.contact_at(y, compression)
+    }
+
+    /// The contact quantities in state y whose compression is known.
+    #[inline(always)]
+    fn contact_at(&self, y: &S::State, compression: f64) -> ContactState {
         let y = y.as_ref();
         let n = self.shape.masses();
-        let rail = self.rail(y, n);
-        let compression = y[n - 1] - rail - x0;
         let (force, stiffness) = self.law.force(compression);
         ContactState {
             compression,
@@ -223,7 +234,7 @@ impl<S: Shape, L: Law> Kernel<S, L> {
             stiffness,
             wheel_displacement: y[n - 1],
             wheel_velocity: y[2 * n - 1],
-            rail_displacement: rail,
+            rail_displacement: self.rail(y, n),
         }
     }
 
@@ -231,6 +242,13 @@ impl<S: Shape, L: Law> Kernel<S, L> {
     #[inline(always)]
     pub(crate) fn derivative(&self, y: &S::State, x0: f64, rate: &mut S::State) -> ContactState {
         let contact = self.contact(y, x0);
+        self.rates(y, contact, rate);
+        contact
+    }
+
+    /// Writes ẏ into `rate` for the contact in state y (eqs. 8a–c).
+    #[inline(always)]
+    fn rates(&self, y: &S::State, contact: ContactState, rate: &mut S::State) {
         let (y, rate) = (y.as_ref(), rate.as_mut());
         let n = self.shape.masses();
         let order = self.shape.order();
@@ -239,7 +257,8 @@ impl<S: Shape, L: Law> Kernel<S, L> {
         let mut above = self.load;
         for i in 0..n {
             let below = if i + 1 < n {
-                self.stiffness[i] * (y[i] - y[i + 1]) + self.damping[i] * (y[n + i] - y[n + i + 1])
+                self.stiffness[i]
+                    .mul_add(y[i] - y[i + 1], self.damping[i] * (y[n + i] - y[n + i + 1]))
             } else {
                 contact.force
             };
@@ -252,19 +271,20 @@ impl<S: Shape, L: Law> Kernel<S, L> {
             // Eq. (8b): ẋ_j = −a_j x₅ + x_{j+1} + b_j f, the last row without the shift.
             let rail = track[0];
             for j in 0..order - 1 {
-                track_rate[j] =
-                    self.track_a[j][0] * rail + track[j + 1] + self.track_b[j] * contact.force;
+                track_rate[j] = self.track_b[j].mul_add(
+                    contact.force,
+                    self.track_a[j][0].mul_add(rail, track[j + 1]),
+                );
             }
             track_rate[order - 1] =
-                self.track_a[order - 1][0] * rail + self.track_b[order - 1] * contact.force;
+                self.track_b[order - 1].mul_add(contact.force, self.track_a[order - 1][0] * rail);
         } else {
             for (j, rate_j) in track_rate.iter_mut().enumerate() {
                 let row = &self.track_a[j][..order];
                 let product: f64 = row.iter().zip(track).map(|(a, q)| a * q).sum();
-                *rate_j = product + self.track_b[j] * contact.force;
+                *rate_j = self.track_b[j].mul_add(contact.force, product);
             }
         }
-        contact
     }
 
     /// Rail displacement C q of a state (or its rate, from a state rate).
@@ -297,6 +317,11 @@ impl<S: Shape, L: Law> Kernel<S, L> {
     /// One classical RK4 step of size h from y, whose rate k1 at the step start is known.
     ///
     /// `x0_mid` and `x0_end` are the inputs at t + h/2 and t + h.
+    ///
+    /// The step is bound by the latency of its four stages in series, each the contact force
+    /// from the compression through a square root. With the track in companion form each
+    /// stage's compression is formed ahead ([`Kernel::stage_contact`]): the force of the
+    /// stage before enters it through one multiply-add, not through its rates and the stage.
     #[inline(always)]
     pub(crate) fn step(&self, y: &mut S::State, k1: &S::State, h: f64, x0_mid: f64, x0_end: f64) {
         let len = self.len();
@@ -305,12 +330,19 @@ impl<S: Shape, L: Law> Kernel<S, L> {
         let mut k3 = self.zero();
         let mut k4 = self.zero();
         let half = 0.5 * h;
+        let n = self.shape.masses();
+        let gap = y.as_ref()[n - 1] - y.as_ref()[2 * n];
         combine(&mut stage, y, k1, half, len);
-        self.derivative(&stage, x0_mid, &mut k2);
+        let contact = self.stage_contact(&stage, (gap, x0_mid), half, k1, None);
+        self.rates(&stage, contact, &mut k2);
+        let last = (self.free_rail_rate(&stage), contact.force);
         combine(&mut stage, y, &k2, half, len);
-        self.derivative(&stage, x0_mid, &mut k3);
+        let contact = self.stage_contact(&stage, (gap, x0_mid), half, &k2, Some(last));
+        self.rates(&stage, contact, &mut k3);
+        let last = (self.free_rail_rate(&stage), contact.force);
         combine(&mut stage, y, &k3, h, len);
-        self.derivative(&stage, x0_end, &mut k4);
+        let contact = self.stage_contact(&stage, (gap, x0_end), h, &k3, Some(last));
+        self.rates(&stage, contact, &mut k4);
         let sixth = h / 6.0;
         let (y, k1, k2, k3, k4) = (
             y.as_mut(),
@@ -320,7 +352,48 @@ impl<S: Shape, L: Law> Kernel<S, L> {
             k4.as_ref(),
         );
         for i in 0..len {
-            y[i] += sixth * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+            y[i] = sixth.mul_add(2.0f64.mul_add(k2[i] + k3[i], k1[i]) + k4[i], y[i]);
+        }
+    }
+
+    /// The contact in stage y₀ + c k of a step from y₀, where `gap` is u − r of y₀ and
+    /// x₀ the input at the stage; `last`, the free rail rate and the force of the stage that
+    /// gave k (`None` for the step's start, whose k is known whole).
+    ///
+    /// In companion form δ = (u − r)(y₀) − x₀ + c (u̇ − ṙ) with ṙ = free + b₁ f from k, so the
+    /// force enters through one multiply-add, ahead of the stage's other rates.
+    #[inline(always)]
+    fn stage_contact(
+        &self,
+        stage: &S::State,
+        (gap, x0): (f64, f64),
+        c: f64,
+        k: &S::State,
+        last: Option<(f64, f64)>,
+    ) -> ContactState {
+        if !(self.companion && self.shape.order() >= 2) {
+            return self.contact(stage, x0);
+        }
+        let n = self.shape.masses();
+        let k = k.as_ref();
+        let compression = match last {
+            Some((free, force)) => {
+                (-c * self.track_b[0]).mul_add(force, c.mul_add(k[n - 1] - free, gap - x0))
+            }
+            None => c.mul_add(k[n - 1] - k[2 * n], gap - x0),
+        };
+        self.contact_at(stage, compression)
+    }
+
+    /// The rail's rate in companion form less its force term, −a₁ x₅ + x₆ (eq. 8b's first row
+    /// without b₁ f), of a state.
+    #[inline(always)]
+    fn free_rail_rate(&self, y: &S::State) -> f64 {
+        let track = &y.as_ref()[2 * self.shape.masses()..];
+        if self.companion && self.shape.order() >= 2 {
+            self.track_a[0][0].mul_add(track[0], track[1])
+        } else {
+            0.0
         }
     }
 }
@@ -344,7 +417,7 @@ fn is_companion(system: &CoupledSystem) -> bool {
 fn combine<T: AsRef<[f64]> + AsMut<[f64]>>(stage: &mut T, y: &T, k: &T, h: f64, len: usize) {
     let (stage, y, k) = (stage.as_mut(), y.as_ref(), k.as_ref());
     for i in 0..len {
-        stage[i] = y[i] + h * k[i];
+        stage[i] = h.mul_add(k[i], y[i]);
     }
 }
 
@@ -428,9 +501,56 @@ mod tests {
         let a = companion.derivative(&y, 1e-5, &mut ka);
         let b = dense.derivative(&y, 1e-5, &mut kb);
         assert_eq!(a.force, b.force);
-        for i in 0..10 {
-            assert!((ka[i] - kb[i]).abs() <= 1e-15 * ka[i].abs().max(1.0), "{i}");
+        assert_eq!(&ka[..6], &kb[..6]);
+        // The track's rates: the companion form takes −a_j x₅ + x_{j+1} in one rounding, the
+        // dense product in two; each path rounds twice at most, by ε of the terms' size.
+        for j in 0..4 {
+            let next = if j < 3 { y[7 + j] } else { 0.0 };
+            let size = (companion.track_a[j][0] * y[6]).abs()
+                + next.abs()
+                + (companion.track_b[j] * a.force).abs();
+            let difference = (ka[6 + j] - kb[6 + j]).abs();
+            assert!(
+                difference <= 4.0 * f64::EPSILON * size,
+                "row {j}: {difference}"
+            );
         }
+    }
+
+    /// The compression formed ahead of each stage (companion form) against the stage's own,
+    /// over steps through an impact-like transient: the same step to the rounding of the
+    /// state, where a wrong coefficient would move the step's increment by its own order.
+    #[test]
+    fn compressions_formed_ahead_give_the_stages_own() {
+        let system = system();
+        let ahead = Kernel::new(&system, Fixed::<3, 4, 10>, hertz(&system));
+        let mut direct = ahead.clone();
+        direct.companion = false;
+        let start = ahead.state_from(&system.static_state().unwrap());
+        let (mut a, mut b) = (start, start);
+        let h = 5e-6;
+        let mut lost = false;
+        for k in 0..200 {
+            // x₀ a dip of 150 µm over the first 100 steps, twice the static compression (66 µm
+            // at 50 kN): contact is lost and regained.
+            let x0 = |t: f64| 150e-6 * (std::f64::consts::PI * t / (100.0 * h)).sin().max(0.0);
+            let t = k as f64 * h;
+            let (mut ka, mut kb) = (ahead.zero(), direct.zero());
+            ahead.derivative(&a, x0(t), &mut ka);
+            direct.derivative(&b, x0(t), &mut kb);
+            let before = a;
+            lost |= ahead.contact(&a, x0(t)).force == 0.0;
+            ahead.step(&mut a, &ka, h, x0(t + 0.5 * h), x0(t + h));
+            direct.step(&mut b, &kb, h, x0(t + 0.5 * h), x0(t + h));
+            for i in 0..10 {
+                let increment = (a[i] - before[i]).abs();
+                let allowed = 1e-9 * increment + 8.0 * f64::EPSILON * before[i].abs();
+                assert!((a[i] - b[i]).abs() <= allowed, "step {k}, state {i}");
+                // Keep the two runs on one trajectory: compared step by step, not over drift.
+                b[i] = a[i];
+            }
+        }
+        assert!(lost, "the transient should lose contact");
     }
 
     #[test]

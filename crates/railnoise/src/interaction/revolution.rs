@@ -35,14 +35,14 @@ pub(super) fn with_shape(
         },
         ContactLaw::Linear { stiffness } => {
             let law = LinearLaw { stiffness };
-            return Run::new(simulator, trajectory, grid, dynamic, law).revolutions();
+            return integrate(Run::new(simulator, trajectory, grid, dynamic, law));
         }
     };
     macro_rules! shapes {
         ($(($m:literal, $t:literal)),*) => {
             match (system.mass_count(), system.track.order()) {
-                $(($m, $t) => Run::new(simulator, trajectory, grid, Fixed::<$m, $t, { 2 * $m + $t }>, hertz).revolutions(),)*
-                _ => Run::new(simulator, trajectory, grid, dynamic, hertz).revolutions(),
+                $(($m, $t) => integrate(Run::new(simulator, trajectory, grid, Fixed::<$m, $t, { 2 * $m + $t }>, hertz)),)*
+                _ => integrate(Run::new(simulator, trajectory, grid, dynamic, hertz)),
             }
         };
     }
@@ -57,6 +57,31 @@ pub(super) fn with_shape(
         (3, 8),
         (3, 10)
     )
+}
+
+/// Integrates a run, compiled for the instruction set dispatched to ([`Integration`]).
+fn integrate<S: Shape, L: Law>(run: Run<'_, S, L>) -> Result<ImpactResponse> {
+    pulp::Arch::new().dispatch(Integration { run })
+}
+
+/// A run's revolutions as a `pulp` dispatch: with AVX2 and FMA where the processor has them.
+///
+/// The kernel's multiply-adds are `f64::mul_add`, one rounding each: a fused instruction where
+/// the dispatch found FMA, the library's correctly rounded `fma` elsewhere, so that the
+/// results are the same to the bit on any processor. Everything the loop calls is inlined
+/// into [`Integration::with_simd`] (`#[inline(always)]`): a function left out of line would
+/// not be compiled for the instruction set, and its multiply-adds would be calls.
+struct Integration<'a, S: Shape, L: Law> {
+    run: Run<'a, S, L>,
+}
+
+impl<S: Shape, L: Law> pulp::WithSimd for Integration<'_, S, L> {
+    type Output = Result<ImpactResponse>;
+
+    #[inline(always)]
+    fn with_simd<V: pulp::Simd>(self, _: V) -> Result<ImpactResponse> {
+        self.run.revolutions()
+    }
 }
 
 /// The uniform output grid of a run.
@@ -153,6 +178,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         }
     }
 
+    #[inline(always)]
     fn revolutions(mut self) -> Result<ImpactResponse> {
         let options = &self.simulator.options;
         let count = revolution_count(&options.revolutions);
@@ -305,6 +331,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     /// long steps moved the 8 kHz band by up to 3.2e-3 dB (the four flats at 10–200 km/h, 25
     /// and 100 kN, against the whole revolution at the short step), and a measured profile's
     /// table is not smooth between its ends.
+    #[inline(always)]
     fn long_step(&mut self, state: &mut Turning<S>, start: ContactSample) -> Result<bool> {
         let Some(decay) = self.decay else {
             return Ok(false);
