@@ -553,6 +553,57 @@ mod tests {
         assert!(lost, "the transient should lose contact");
     }
 
+    /// Steps of a transient, to be taken plainly or inside a dispatch to AVX2 and FMA.
+    struct Transient<'a> {
+        kernel: &'a Kernel<Fixed<3, 4, 10>, HertzLaw>,
+        start: [f64; 10],
+    }
+
+    impl Transient<'_> {
+        #[inline(always)]
+        fn run(self) -> [f64; 10] {
+            let mut y = self.start;
+            let h = 5e-6;
+            for k in 0..300 {
+                let x0 = |t: f64| 150e-6 * (std::f64::consts::PI * t / (100.0 * h)).sin().max(0.0);
+                let t = k as f64 * h;
+                let mut rate = self.kernel.zero();
+                self.kernel.derivative(&y, x0(t), &mut rate);
+                self.kernel
+                    .step(&mut y, &rate, h, x0(t + 0.5 * h), x0(t + h));
+            }
+            y
+        }
+    }
+
+    impl pulp::WithSimd for Transient<'_> {
+        type Output = [f64; 10];
+        #[inline(always)]
+        fn with_simd<V: pulp::Simd>(self, _: V) -> [f64; 10] {
+            self.run()
+        }
+    }
+
+    /// The kernel inside the run's dispatch (fused multiply-adds where the processor has
+    /// FMA) and outside it (the correctly rounded `fma` of the library): the same bits.
+    #[test]
+    fn dispatched_and_plain_steps_agree_to_the_bit() {
+        let system = system();
+        let kernel = Kernel::new(&system, Fixed::<3, 4, 10>, hertz(&system));
+        let start = kernel.state_from(&system.static_state().unwrap());
+        let dispatched = pulp::Arch::new().dispatch(Transient {
+            kernel: &kernel,
+            start,
+        });
+        let plain = std::hint::black_box(Transient {
+            kernel: &kernel,
+            start,
+        })
+        .run();
+        assert_ne!(dispatched, start);
+        assert_eq!(dispatched, plain);
+    }
+
     #[test]
     fn no_contact_force_when_the_gap_opens() {
         let system = system();
