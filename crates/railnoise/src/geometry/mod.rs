@@ -95,9 +95,7 @@ impl Defect {
     #[inline]
     pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
         match self {
-            Defect::NewFlat(f) | Defect::RoundedFlat(f) => {
-                (f.trajectory(z0), f.trajectory_slope(z0))
-            }
+            Defect::NewFlat(f) | Defect::RoundedFlat(f) => f.trajectory_and_slope(z0),
             Defect::NewFlatExact(f) => (f.trajectory(z0), f.trajectory_slope(z0)),
             Defect::RailDip(d) => d.trajectory_and_slope(z0),
             Defect::Measured(p) => p.trajectory_and_slope(z0),
@@ -149,6 +147,9 @@ pub struct PlacedDefect {
 pub struct WheelTrajectory {
     circumference: f64,
     defects: Vec<PlacedDefect>,
+    /// Each defect's extent (start, end) [m], from its own start: looked up at every stage
+    /// of a run's steps, once.
+    extents: Vec<(f64, f64)>,
     /// Rolled distances (after, before) between which x₀ is zero: from the end of the last
     /// defect to where the first reappears (the end of the revolution, or earlier for a defect
     /// that reaches back before s = 0).
@@ -200,6 +201,7 @@ impl WheelTrajectory {
         let trajectory = WheelTrajectory {
             circumference,
             quiet: (last_end, circumference + first_start),
+            extents: defects.iter().map(|p| p.defect.extent()).collect(),
             defects,
         };
         trajectory.check_overlaps()?;
@@ -238,8 +240,7 @@ impl WheelTrajectory {
             return (0.0, 0.0);
         }
         let mut total = (0.0, 0.0);
-        for placed in &self.defects {
-            let (start, end) = placed.defect.extent();
+        for (placed, &(start, end)) in self.defects.iter().zip(&self.extents) {
             let mut local = s - placed.position;
             if local > end {
                 local -= self.circumference;
