@@ -87,6 +87,34 @@ impl Cubic {
         roots.into_iter().flatten().filter(|s| *s > 0.0 && *s < 1.0)
     }
 
+    /// Whether the cubic's rate keeps one sign over the whole interval, with a margin over
+    /// rounding: then its extremes are its ends, and [`Cubic::stationary_points`] (a square
+    /// root) finds none inside. Most steps of an impact's rise or fall are so.
+    ///
+    /// The rate c₁ + 2c₂ s + 3c₃ s² is tested at both ends and, where it is concave or convex
+    /// towards zero inside, at its vertex; each must be of one sign by 10⁻¹² of the sum of
+    /// its terms' sizes, far more than the rounding of the roots the square root would give.
+    fn is_monotonic(&self) -> bool {
+        let (a, b, c) = (3.0 * self.c[3], 2.0 * self.c[2], self.c[1]);
+        let margin = 1e-12 * (a.abs() + b.abs() + c.abs());
+        let (start, end) = (c, a + b + c);
+        let sign = if start > margin && end > margin {
+            1.0
+        } else if start < -margin && end < -margin {
+            -1.0
+        } else {
+            return false;
+        };
+        // A rate curving back towards zero between its ends does so most at its vertex.
+        if a * sign > 0.0 {
+            let vertex = -b / (2.0 * a);
+            if vertex > 0.0 && vertex < 1.0 {
+                return sign * (c - b * b / (4.0 * a)) > margin;
+            }
+        }
+        true
+    }
+
     /// The largest value on the interval and its time.
     pub(crate) fn maximum(&self) -> (f64, f64) {
         self.extreme(|candidate, best| candidate > best)
@@ -99,6 +127,10 @@ impl Cubic {
 
     fn extreme(&self, better: impl Fn(f64, f64) -> bool) -> (f64, f64) {
         let mut best = (self.time_at(0.0), self.value_at(0.0));
+        if self.is_monotonic() {
+            let end = (self.time_at(1.0), self.value_at(1.0));
+            return if better(end.1, best.1) { end } else { best };
+        }
         for s in self.stationary_points().chain([1.0]) {
             let value = self.value_at(s);
             if better(value, best.1) {
@@ -169,6 +201,50 @@ mod tests {
         assert!((t_max - expected).abs() < 1e-12, "{t_max}");
         assert!((v_max - f(t_max).0).abs() < 1e-12);
         assert!(cubic.minimum().1 <= f(1.0).0);
+    }
+
+    /// Extremes found from the ends alone, where the cubic is monotonic, against the search
+    /// of its stationary points, over cubics of every shape from a fixed sequence (values and
+    /// rates of either sign): the same bits. About one in six of them is monotonic.
+    #[test]
+    fn the_extremes_of_a_monotonic_cubic_are_its_ends_to_the_bit() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let (mut shortcuts, total) = (0, 20_000);
+        for _ in 0..total {
+            let a = Knot {
+                time: 0.3,
+                value: next(),
+                rate: 10.0 * next(),
+            };
+            let b = Knot {
+                time: 0.5,
+                value: next(),
+                rate: 10.0 * next(),
+            };
+            let cubic = Cubic::new(a, b);
+            let searched = |better: fn(f64, f64) -> bool| {
+                let mut best = (cubic.time_at(0.0), cubic.value_at(0.0));
+                for s in cubic.stationary_points().chain([1.0]) {
+                    if better(cubic.value_at(s), best.1) {
+                        best = (cubic.time_at(s), cubic.value_at(s));
+                    }
+                }
+                best
+            };
+            if cubic.is_monotonic() {
+                shortcuts += 1;
+                assert_eq!(cubic.stationary_points().count(), 0, "{a:?} {b:?}");
+            }
+            assert_eq!(cubic.maximum(), searched(|x, y| x > y), "{a:?} {b:?}");
+            assert_eq!(cubic.minimum(), searched(|x, y| x < y), "{a:?} {b:?}");
+        }
+        assert!(shortcuts > total / 10, "{shortcuts} of {total}");
     }
 
     /// The bound of `stays_below_zero` against the cubic itself, sampled finely, for knots
