@@ -41,6 +41,7 @@ impl DecayStep {
 
     /// The cubic of the force [N] between the ends of a long step, given at both ends with
     /// its rate, if it stays above the floor for a load W [N] throughout.
+    #[inline(always)]
     pub(crate) fn cubic_above_floor(a: Knot, b: Knot, load: f64) -> Option<Cubic> {
         let floor = LONG_STEP_FORCE_FLOOR * load;
         let cubic = Cubic::new(a, b);

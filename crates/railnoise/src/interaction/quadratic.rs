@@ -129,7 +129,8 @@ impl QuadraticTail {
                 let mut response = Complex64::new(1.0, 0.0);
                 for (p, (residue, mode_rate)) in self.residues.iter().zip(rates).enumerate() {
                     let gap = rate - mode_rate;
-                    if gap.norm() <= DEGENERATE_GAP * mode_rate.norm() {
+                    // Squared: no square root for each of the pairs' modes.
+                    if gap.norm_sqr() <= DEGENERATE_GAP * DEGENERATE_GAP * mode_rate.norm_sqr() {
                         return None;
                     }
                     let share = residue / gap;
@@ -196,21 +197,24 @@ fn without_the_smallest(
     budget: f64,
 ) -> impl Iterator<Item = (Complex64, Complex64)> {
     let size = |(b, z): &(Complex64, Complex64)| b.norm() / (1.0 - z.norm_sqr()).sqrt();
-    pairs.sort_by(|p, q| size(p).total_cmp(&size(q)));
+    // Each size once, not at every comparison of the sort.
+    let mut sized: Vec<(f64, (Complex64, Complex64))> =
+        pairs.drain(..).map(|pair| (size(&pair), pair)).collect();
+    sized.sort_by(|p, q| p.0.total_cmp(&q.0));
     let mut omitted = 0.0;
-    let mut kept = pairs
+    let mut kept = sized
         .iter()
-        .position(|pair| {
-            omitted += size(pair);
+        .position(|&(size, _)| {
+            omitted += size;
             omitted > budget
         })
-        .unwrap_or(pairs.len());
+        .unwrap_or(sized.len());
     // Sizes equal to 1e-9 are one conjugate pair (their terms are summed in other orders).
     let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.max(b);
-    while kept > 0 && kept < pairs.len() && same(size(&pairs[kept - 1]), size(&pairs[kept])) {
+    while kept > 0 && kept < sized.len() && same(sized[kept - 1].0, sized[kept].0) {
         kept -= 1;
     }
-    pairs.into_iter().skip(kept)
+    sized.into_iter().skip(kept).map(|(_, pair)| pair)
 }
 
 #[cfg(test)]
