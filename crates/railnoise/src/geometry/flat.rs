@@ -161,7 +161,7 @@ impl ParabolicFlat {
 
     /// [`ParabolicFlat::trajectory`] and [`ParabolicFlat::trajectory_slope`] together, as
     /// the integrator asks for them at every stage: the same numbers, one test of the extent.
-    #[inline]
+    #[inline(always)]
     pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
         let ParabolicFlat { depth, length, .. } = *self;
         if !(0.0..=length).contains(&z0) {

@@ -92,7 +92,7 @@ impl Defect {
     }
 
     /// x₀ \[m\] and dx₀/dz₀ [-] at the wheel-centre position z₀.
-    #[inline]
+    #[inline(always)]
     pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
         match self {
             Defect::NewFlat(f) | Defect::RoundedFlat(f) => f.trajectory_and_slope(z0),
@@ -233,7 +233,11 @@ impl WheelTrajectory {
     }
 
     /// As [`WheelTrajectory::at`] for 0 ≤ s ≤ 2πr, without the division that wraps s.
-    #[inline]
+    ///
+    /// Inlined into the integration: a call out of it at every stage of a step within a
+    /// defect cost 4 % of a sweep with spectra (whose runs are mostly within the defect),
+    /// though 3.7 % more time for a summary-only sweep, whose runs are mostly past it.
+    #[inline(always)]
     pub fn at_within_revolution(&self, s: f64) -> (f64, f64) {
         // Most of an integrated revolution lies after the defects, where x₀ is zero.
         if s > self.quiet.0 && s < self.quiet.1 {
