@@ -11,117 +11,14 @@
 //! an instruction and a rounding out of a product and a sum, and shortens the chain of
 //! dependent operations through a step's four stages.
 
+mod law;
+mod shape;
+
+pub(crate) use law::{HertzLaw, Law, LinearLaw};
+pub(crate) use shape::{Dynamic, Fixed, Shape, MAX_STATES};
+
 use crate::interaction::{CoupledSystem, MAX_TRACK_ORDER};
 use crate::wheel::MAX_MASSES;
-
-/// Capacity of the state array of the run-time shape.
-pub(crate) const MAX_STATES: usize = 2 * MAX_MASSES + MAX_TRACK_ORDER;
-
-/// Sizes of the coupled system: masses n and track order N, state length 2n + N.
-pub(crate) trait Shape: Copy {
-    /// A state or state rate.
-    type State: Copy + AsRef<[f64]> + AsMut<[f64]>;
-    /// Number of wheel masses.
-    fn masses(self) -> usize;
-    /// Number of track states.
-    fn order(self) -> usize;
-    /// A zero state.
-    fn zero(self) -> Self::State;
-    /// Length of the state vector.
-    #[inline(always)]
-    fn len(self) -> usize {
-        2 * self.masses() + self.order()
-    }
-}
-
-/// Sizes known at compile time (S = 2M + T).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Fixed<const M: usize, const T: usize, const S: usize>;
-
-impl<const M: usize, const T: usize, const S: usize> Shape for Fixed<M, T, S> {
-    type State = [f64; S];
-    #[inline(always)]
-    fn masses(self) -> usize {
-        M
-    }
-    #[inline(always)]
-    fn order(self) -> usize {
-        T
-    }
-    #[inline(always)]
-    fn zero(self) -> [f64; S] {
-        [0.0; S]
-    }
-}
-
-/// Sizes known at run time.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Dynamic {
-    pub masses: usize,
-    pub order: usize,
-}
-
-impl Shape for Dynamic {
-    type State = [f64; MAX_STATES];
-    #[inline(always)]
-    fn masses(self) -> usize {
-        self.masses
-    }
-    #[inline(always)]
-    fn order(self) -> usize {
-        self.order
-    }
-    #[inline(always)]
-    fn zero(self) -> [f64; MAX_STATES] {
-        [0.0; MAX_STATES]
-    }
-}
-
-/// A contact force law with loss of contact: the force and tangent stiffness at a compression.
-pub(crate) trait Law: Copy {
-    /// Force f [N] and tangent stiffness df/dδ [N/m] at compression δ [m]; both zero for δ ≤ 0.
-    fn force(self, compression: f64) -> (f64, f64);
-}
-
-/// Eq. (8c): f = C_H δ^{3/2}.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct HertzLaw {
-    /// C_H [N/m^1.5].
-    pub constant: f64,
-}
-
-impl Law for HertzLaw {
-    #[inline(always)]
-    fn force(self, compression: f64) -> (f64, f64) {
-        let root = if compression > 0.0 {
-            compression.sqrt()
-        } else {
-            0.0
-        };
-        (
-            self.constant * compression.max(0.0) * root,
-            1.5 * self.constant * root,
-        )
-    }
-}
-
-/// f = k δ.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct LinearLaw {
-    /// k [N/m].
-    pub stiffness: f64,
-}
-
-impl Law for LinearLaw {
-    #[inline(always)]
-    fn force(self, compression: f64) -> (f64, f64) {
-        if compression > 0.0 {
-            (self.stiffness * compression, self.stiffness)
-        } else {
-            (0.0, 0.0)
-        }
-    }
-}
 
 /// What one evaluation of the right-hand side tells about the contact.
 #[derive(Debug, Clone, Copy, Default)]
@@ -615,17 +512,5 @@ mod tests {
         let linear = Kernel::new(&system, Fixed::<3, 4, 10>, LinearLaw { stiffness: 1e9 });
         let contact = linear.contact(&y, 1e-3);
         assert_eq!((contact.force, contact.stiffness), (0.0, 0.0));
-    }
-
-    #[test]
-    fn the_laws_give_force_and_tangent_stiffness() {
-        let hertz = HertzLaw { constant: 93.7e9 };
-        let delta = 4e-5;
-        let (force, stiffness) = hertz.force(delta);
-        assert!((force - 93.7e9 * delta.powf(1.5)).abs() < 1e-9 * force);
-        // df/dδ = (3/2) C_H^{2/3} f^{1/3}, the form used for the linearisation.
-        let tangent = crate::contact::HertzContact::default().stiffness_at(force);
-        assert!((stiffness - tangent).abs() < 1e-12 * tangent);
-        assert_eq!(LinearLaw { stiffness: 2e9 }.force(1e-5), (2e9 * 1e-5, 2e9));
     }
 }
