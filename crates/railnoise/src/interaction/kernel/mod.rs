@@ -268,7 +268,7 @@ impl<S: Shape, L: Law> Kernel<S, L> {
         k: &S::State,
         last: Option<(f64, f64)>,
     ) -> ContactState {
-        if !(self.companion && self.shape.order() >= 2) {
+        if !self.forms_ahead() {
             return self.contact(stage, x0);
         }
         let n = self.shape.masses();
@@ -287,11 +287,18 @@ impl<S: Shape, L: Law> Kernel<S, L> {
     #[inline(always)]
     fn free_rail_rate(&self, y: &S::State) -> f64 {
         let track = &y.as_ref()[2 * self.shape.masses()..];
-        if self.companion && self.shape.order() >= 2 {
+        if self.forms_ahead() {
             self.track_a[0][0].mul_add(track[0], track[1])
         } else {
             0.0
         }
+    }
+
+    /// Whether a stage's compression is formed ahead ([`Kernel::stage_contact`]): the track in
+    /// companion form, with a second state for the rail's rate to shift in.
+    #[inline(always)]
+    fn forms_ahead(&self) -> bool {
+        self.companion && self.shape.order() >= 2
     }
 }
 
@@ -414,6 +421,12 @@ mod tests {
         }
     }
 
+    /// x₀ [m] at time t of a dip of 150 µm over the first 100 steps h, twice the static
+    /// compression (66 µm at 50 kN): contact is lost and regained.
+    fn dip(t: f64, h: f64) -> f64 {
+        150e-6 * (std::f64::consts::PI * t / (100.0 * h)).sin().max(0.0)
+    }
+
     /// The compression formed ahead of each stage (companion form) against the stage's own,
     /// over steps through an impact-like transient: the same step to the rounding of the
     /// state, where a wrong coefficient would move the step's increment by its own order.
@@ -428,9 +441,7 @@ mod tests {
         let h = 5e-6;
         let mut lost = false;
         for k in 0..200 {
-            // x₀ a dip of 150 µm over the first 100 steps, twice the static compression (66 µm
-            // at 50 kN): contact is lost and regained.
-            let x0 = |t: f64| 150e-6 * (std::f64::consts::PI * t / (100.0 * h)).sin().max(0.0);
+            let x0 = |t: f64| dip(t, h);
             let t = k as f64 * h;
             let (mut ka, mut kb) = (ahead.zero(), direct.zero());
             ahead.derivative(&a, x0(t), &mut ka);
@@ -462,7 +473,7 @@ mod tests {
             let mut y = self.start;
             let h = 5e-6;
             for k in 0..300 {
-                let x0 = |t: f64| 150e-6 * (std::f64::consts::PI * t / (100.0 * h)).sin().max(0.0);
+                let x0 = |t: f64| dip(t, h);
                 let t = k as f64 * h;
                 let mut rate = self.kernel.zero();
                 self.kernel.derivative(&y, x0(t), &mut rate);
