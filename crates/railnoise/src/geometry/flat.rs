@@ -159,24 +159,6 @@ impl ParabolicFlat {
         }
     }
 
-    /// [`ParabolicFlat::trajectory`] and [`ParabolicFlat::trajectory_slope`] together, as
-    /// the integrator asks for them at every stage: the same numbers, one test of the extent.
-    #[inline(always)]
-    pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
-        let ParabolicFlat { depth, length, .. } = *self;
-        if !(0.0..=length).contains(&z0) {
-            return (0.0, 0.0);
-        }
-        let from_nearest_end = z0.min(length - z0) / length;
-        let scale = 8.0 * depth / (length * length);
-        let slope = if z0 <= 0.5 * length {
-            scale * z0
-        } else {
-            -scale * (length - z0)
-        };
-        (4.0 * depth * from_nearest_end * from_nearest_end, slope)
-    }
-
     /// The profile depth x_p(z) \[m\] of Appendix A (eqs. A1–A5), zero outside 0 ≤ z ≤ l.
     ///
     /// Quadratic transitions a z² from each end meet the flat part d − (z − l/2)²/2r at z₁ with
@@ -321,20 +303,6 @@ mod tests {
     use crate::error::Allowed;
 
     const R: f64 = 0.46;
-
-    #[test]
-    fn trajectory_and_slope_together_are_each_alone() {
-        let flat = ParabolicFlat::rounded_flat(1e-3, 0.0607, R).unwrap();
-        for i in -10..=1010 {
-            let z0 = flat.length * i as f64 / 1000.0;
-            let together = flat.trajectory_and_slope(z0);
-            assert_eq!(
-                together,
-                (flat.trajectory(z0), flat.trajectory_slope(z0)),
-                "{z0}"
-            );
-        }
-    }
 
     #[test]
     fn eq2_is_eq4_with_the_new_flat_depth() {

@@ -95,7 +95,9 @@ impl Defect {
     #[inline(always)]
     pub fn trajectory_and_slope(&self, z0: f64) -> (f64, f64) {
         match self {
-            Defect::NewFlat(f) | Defect::RoundedFlat(f) => f.trajectory_and_slope(z0),
+            Defect::NewFlat(f) | Defect::RoundedFlat(f) => {
+                (f.trajectory(z0), f.trajectory_slope(z0))
+            }
             Defect::NewFlatExact(f) => (f.trajectory(z0), f.trajectory_slope(z0)),
             Defect::RailDip(d) => d.trajectory_and_slope(z0),
             Defect::Measured(p) => p.trajectory_and_slope(z0),
