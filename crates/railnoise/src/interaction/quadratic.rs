@@ -193,13 +193,13 @@ fn rms_size(modes: &[(Complex64, Complex64)]) -> f64 {
 /// stays within `budget`. A pair and its conjugate have the same size to rounding, and are
 /// kept or left out together, so that the tail stays real.
 fn without_the_smallest(
-    mut pairs: Vec<(Complex64, Complex64)>,
+    pairs: Vec<(Complex64, Complex64)>,
     budget: f64,
 ) -> impl Iterator<Item = (Complex64, Complex64)> {
     let size = |(b, z): &(Complex64, Complex64)| b.norm() / (1.0 - z.norm_sqr()).sqrt();
     // Each size once, not at every comparison of the sort.
     let mut sized: Vec<(f64, (Complex64, Complex64))> =
-        pairs.drain(..).map(|pair| (size(&pair), pair)).collect();
+        pairs.into_iter().map(|pair| (size(&pair), pair)).collect();
     sized.sort_by(|p, q| p.0.total_cmp(&q.0));
     let mut omitted = 0.0;
     let mut kept = sized
