@@ -19,11 +19,15 @@ const SETTLE_CHECK_INTERVAL: usize = 64;
 /// Runs with the kernel specialised to the system's sizes where one is compiled in, for the
 /// Hertz law; the linear contact spring (a check of the frequency-domain model) runs with
 /// run-time sizes.
+///
+/// `None` if a contact force reached falls below `floor` \[N\] (the run is then abandoned
+/// where it does).
 pub(super) fn with_shape(
     simulator: &Simulator,
     trajectory: &WheelTrajectory,
     grid: Grid,
-) -> Result<ImpactResponse> {
+    floor: f64,
+) -> Result<Option<ImpactResponse>> {
     let system = &simulator.system;
     let dynamic = Dynamic {
         masses: system.mass_count(),
@@ -35,14 +39,14 @@ pub(super) fn with_shape(
         },
         ContactLaw::Linear { stiffness } => {
             let law = LinearLaw { stiffness };
-            return integrate(Run::new(simulator, trajectory, grid, dynamic, law));
+            return integrate(Run::new(simulator, trajectory, (grid, floor), dynamic, law));
         }
     };
     macro_rules! shapes {
         ($(($m:literal, $t:literal)),*) => {
             match (system.mass_count(), system.track.order()) {
-                $(($m, $t) => integrate(Run::new(simulator, trajectory, grid, Fixed::<$m, $t, { 2 * $m + $t }>, hertz)),)*
-                _ => integrate(Run::new(simulator, trajectory, grid, dynamic, hertz)),
+                $(($m, $t) => integrate(Run::new(simulator, trajectory, (grid, floor), Fixed::<$m, $t, { 2 * $m + $t }>, hertz)),)*
+                _ => integrate(Run::new(simulator, trajectory, (grid, floor), dynamic, hertz)),
             }
         };
     }
@@ -60,7 +64,7 @@ pub(super) fn with_shape(
 }
 
 /// Integrates a run, compiled for the instruction set dispatched to ([`Integration`]).
-fn integrate<S: Shape, L: Law>(run: Run<'_, S, L>) -> Result<ImpactResponse> {
+fn integrate<S: Shape, L: Law>(run: Run<'_, S, L>) -> Result<Option<ImpactResponse>> {
     pulp::Arch::new().dispatch(Integration { run })
 }
 
@@ -76,10 +80,10 @@ struct Integration<'a, S: Shape, L: Law> {
 }
 
 impl<S: Shape, L: Law> pulp::WithSimd for Integration<'_, S, L> {
-    type Output = Result<ImpactResponse>;
+    type Output = Result<Option<ImpactResponse>>;
 
     #[inline(always)]
-    fn with_simd<V: pulp::Simd>(self, _: V) -> Result<ImpactResponse> {
+    fn with_simd<V: pulp::Simd>(self, _: V) -> Result<Option<ImpactResponse>> {
         self.run.revolutions()
     }
 }
@@ -98,6 +102,8 @@ pub(super) struct Run<'a, S: Shape, L: Law> {
     simulator: &'a Simulator,
     trajectory: &'a WheelTrajectory,
     grid: Grid,
+    /// The run is abandoned once a contact force falls below this \[N\] (−∞: never).
+    floor: f64,
     /// Rolled distances of the input's kinks within a revolution, sorted.
     breakpoints: Vec<f64>,
     /// The long step of the free decay, for a run that may take it.
@@ -128,6 +134,8 @@ struct Turning<S: Shape> {
     settle_after: f64,
     /// The step at which the next check of whether the response has settled falls due.
     next_check: usize,
+    /// A contact force fell below the run's floor: the run is abandoned.
+    abandoned: bool,
 }
 
 impl<S: Shape> Turning<S> {
@@ -155,7 +163,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     fn new(
         simulator: &'a Simulator,
         trajectory: &'a WheelTrajectory,
-        grid: Grid,
+        (grid, floor): (Grid, f64),
         shape: S,
         law: L,
     ) -> Self {
@@ -172,6 +180,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             simulator,
             trajectory,
             grid,
+            floor,
             breakpoints: trajectory.breakpoints(),
             decay,
             steps: 0,
@@ -179,7 +188,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     }
 
     #[inline(always)]
-    fn revolutions(mut self) -> Result<ImpactResponse> {
+    fn revolutions(mut self) -> Result<Option<ImpactResponse>> {
         let options = &self.simulator.options;
         let count = revolution_count(&options.revolutions);
         let tolerance = match options.revolutions {
@@ -196,6 +205,9 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             let start = y;
             let mut state = self.begin(y, record, track_range, count == 1);
             while !self.turn(&mut state)? {}
+            if state.abandoned {
+                return Ok(None);
+            }
             y = state.y;
             let outcome = state.finish();
             let len = self.kernel.len();
@@ -211,7 +223,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
                 });
             }
             if last || periodic {
-                return Ok(self.response(outcome, revolution + 1, change));
+                return Ok(Some(self.response(outcome, revolution + 1, change)));
             }
         }
         unreachable!("the loop returns on its last revolution")
@@ -254,6 +266,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             may_settle,
             settle_after,
             next_check: 0,
+            abandoned: false,
         }
     }
 
@@ -288,6 +301,10 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         state.monitor.push(sample);
         if !(contact.force.is_finite() && sample.compression_rate.is_finite()) {
             return Err(diverged(t));
+        }
+        if contact.force < self.floor {
+            state.abandoned = true;
+            return Ok(None);
         }
         if k == n {
             return Ok(None);

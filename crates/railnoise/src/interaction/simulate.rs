@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::geometry::WheelTrajectory;
 use crate::interaction::revolution::{revolution_count, with_shape, Grid};
 use crate::interaction::settle::SettleBound;
@@ -154,6 +154,8 @@ pub struct Simulator {
     pub(super) system: CoupledSystem,
     pub(super) options: SimulationOptions,
     target_step: f64,
+    /// The automatic step before any cap \[s\], when the step is automatic.
+    automatic_step: Option<f64>,
     pub(super) equilibrium: Vec<f64>,
     pub(super) settle: Option<SettleBound>,
 }
@@ -167,19 +169,19 @@ impl Simulator {
     /// [`MAX_STEPS_CEILING`](crate::interaction::MAX_STEPS_CEILING).
     pub fn new(system: CoupledSystem, options: SimulationOptions) -> Result<Self> {
         check_limit(options.max_steps)?;
-        let target_step = match options.time_step {
+        let automatic_step = match options.time_step {
             Some(step) => {
                 require_positive("time_step", step, Unit::S)?;
                 stability_limit(&system, system.static_load)?.check(step)?;
-                step
+                None
             }
-            None => {
-                let automatic = automatic_time_step(&system)?;
-                options
-                    .max_automatic_step
-                    .map_or(automatic, |cap| automatic.min(cap))
-            }
+            None => Some(automatic_time_step(&system)?),
         };
+        let target_step = capped(
+            options.time_step,
+            automatic_step,
+            options.max_automatic_step,
+        );
         let equilibrium = system.static_state()?;
         let settle = ((options.stop_when_settled && !options.record_history)
             || (options.closed_form_tail && options.record_history))
@@ -189,6 +191,7 @@ impl Simulator {
             system,
             options,
             target_step,
+            automatic_step,
             equilibrium,
             settle,
         })
@@ -211,6 +214,27 @@ impl Simulator {
         work
     }
 
+    /// The step asked of a run \[s\]: the user's, or the automatic step with its cap. A run
+    /// divides its revolution into whole steps no longer than this.
+    pub fn target_step(&self) -> f64 {
+        self.target_step
+    }
+
+    /// This simulator with its automatic step capped at `cap` \[s\] instead (`None`: not
+    /// capped), everything else as prepared; `None` for a simulator with a user step.
+    pub fn with_automatic_cap(&self, cap: Option<f64>) -> Option<Simulator> {
+        self.automatic_step?;
+        let options = SimulationOptions {
+            max_automatic_step: cap,
+            ..self.options.clone()
+        };
+        Some(Simulator {
+            target_step: capped(None, self.automatic_step, cap),
+            options,
+            ..self.clone()
+        })
+    }
+
     /// The system being run.
     pub fn system(&self) -> &CoupledSystem {
         &self.system
@@ -223,9 +247,30 @@ impl Simulator {
     /// anything is allocated); a user step beyond the stability limit at the run's peak force;
     /// divergence; no periodic state within the allowed revolutions.
     pub fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
+        self.run_above(trajectory, speed, f64::NEG_INFINITY)?
+            .ok_or_else(|| Error::Numerical("a run without a force floor was abandoned".into()))
+    }
+
+    /// As [`Simulator::run`], for a run that is wanted only while the contact force stays at
+    /// or above `floor` \[N\]: `None` once it falls below, at a step (the run is abandoned
+    /// there) or between steps (the summary's minimum, located by cubic interpolation).
+    ///
+    /// # Errors
+    /// As for [`Simulator::run`].
+    pub fn run_above(
+        &self,
+        trajectory: &WheelTrajectory,
+        speed: f64,
+        floor: f64,
+    ) -> Result<Option<ImpactResponse>> {
         let grid = self.grid(trajectory, speed)?;
-        let response = with_shape(self, trajectory, grid)?;
-        self.checked(response, grid)
+        let Some(response) = with_shape(self, trajectory, grid, floor)? else {
+            return Ok(None);
+        };
+        if response.summary.min_force < floor {
+            return Ok(None);
+        }
+        self.checked(response, grid).map(Some)
     }
 
     /// The grid of a run at a speed [m/s].
@@ -261,6 +306,12 @@ impl Simulator {
     }
 }
 
+/// The step a run asks for \[s\]: the user's, else the automatic step within its cap.
+fn capped(user: Option<f64>, automatic: Option<f64>, cap: Option<f64>) -> f64 {
+    let automatic = automatic.unwrap_or(f64::INFINITY);
+    user.unwrap_or_else(|| cap.map_or(automatic, |cap| automatic.min(cap)))
+}
+
 /// Runs the wheel over its defects at a speed [m/s]: [`Simulator::new`] then
 /// [`Simulator::run`].
 ///
@@ -279,7 +330,6 @@ pub fn simulate(
 mod tests {
     use super::*;
     use crate::contact::HertzContact;
-    use crate::error::Error;
     use crate::geometry::{Defect, ParabolicFlat};
     use crate::track::RationalReceptance;
     use crate::wheel::LumpedWheel;
@@ -299,6 +349,32 @@ mod tests {
             ..SimulationOptions::default()
         };
         Simulator::new(system, options).unwrap()
+    }
+
+    /// A run above a floor is the run itself, or nothing once the force goes below the floor,
+    /// whether at a step or between steps.
+    #[test]
+    fn a_run_above_a_floor_is_the_run_or_nothing() {
+        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
+        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let simulator = reference_simulator(DEFAULT_MAX_STEPS);
+        let speed = 10.0 / 3.6;
+        let whole = simulator.run(&trajectory, speed).unwrap();
+        let least = whole.summary.min_force;
+        // At 10 km/h the force dips to some 0.7 W without losing contact.
+        assert!((50e3..90e3).contains(&least), "{least}");
+        let above = simulator.run_above(&trajectory, speed, least - 1.0);
+        assert_eq!(above.unwrap(), Some(whole));
+        // Just above the minimum, which lies between two steps: found in the summary.
+        let just = simulator.run_above(&trajectory, speed, least + 1e-6 * least);
+        assert_eq!(just.unwrap(), None);
+        // Well above it: abandoned at a step.
+        assert_eq!(
+            simulator
+                .run_above(&trajectory, speed, 0.9 * 100e3)
+                .unwrap(),
+            None
+        );
     }
 
     #[test]
