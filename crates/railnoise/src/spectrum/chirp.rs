@@ -53,9 +53,28 @@ thread_local! {
     static CHIRP: RefCell<(FftPlanner<f64>, Buffers)> = RefCell::new((FftPlanner::new(), Buffers::default()));
 }
 
+/// Periods whose chirp, filter and line factors a thread keeps: a sweep's points at one speed
+/// share the revolution's count of steps, or take one of two (the band step and the step of
+/// firm contact, `study::band_step`), in any order.
+const KEPT_PERIODS: usize = 2;
+
 #[derive(Default)]
 struct Buffers {
     signal: Vec<Complex64>,
+    /// The values of the periods used last, the newest last ([`KEPT_PERIODS`] at most).
+    periods: Vec<PeriodValues>,
+    /// The record between zeros, and every D-th sample of it filtered.
+    padded: Vec<f64>,
+    decimated: Vec<f64>,
+    /// The filter's taps for the decimation `taps_of` (0: none yet).
+    taps: Vec<f64>,
+    taps_of: usize,
+    scratch: Vec<Complex64>,
+}
+
+/// What the transforms of one period's records share.
+#[derive(Default)]
+struct PeriodValues {
     /// W^{D j²/2} for the (period, decimation) of `chirp_key`, j = 0 … len − 1.
     chirp: Vec<Complex64>,
     chirp_key: (usize, usize),
@@ -67,13 +86,20 @@ struct Buffers {
     /// the decimated record's first sample.
     lines: Vec<Complex64>,
     lines_key: (usize, usize, usize),
-    /// The record between zeros, and every D-th sample of it filtered.
-    padded: Vec<f64>,
-    decimated: Vec<f64>,
-    /// The filter's taps for the decimation `taps_of` (0: none yet).
-    taps: Vec<f64>,
-    taps_of: usize,
-    scratch: Vec<Complex64>,
+}
+
+/// The kept values of the period of (N, D) `key`, made the newest; else the oldest values'
+/// room (or new room), to be filled.
+fn kept_period(periods: &mut Vec<PeriodValues>, key: (usize, usize)) -> &mut PeriodValues {
+    let at = periods.iter().position(|p| p.chirp_key == key);
+    let values = match at {
+        Some(i) => periods.remove(i),
+        None if periods.len() == KEPT_PERIODS => periods.remove(0),
+        None => PeriodValues::default(),
+    };
+    periods.push(values);
+    let newest = periods.len() - 1;
+    &mut periods[newest]
 }
 
 /// The decimation D for `lines` lines of a period of `samples`: the largest whose aliases of
@@ -178,18 +204,21 @@ pub(crate) fn first_lines(
         let (planner, buffers) = &mut *cell.borrow_mut();
         let Buffers {
             signal,
-            chirp,
-            chirp_key,
-            filter,
-            filter_key,
-            lines: factors,
-            lines_key,
+            periods,
             padded,
             decimated,
             taps: low_pass,
             taps_of,
             scratch,
         } = buffers;
+        let PeriodValues {
+            chirp,
+            chirp_key,
+            filter,
+            filter_key,
+            lines: factors,
+            lines_key,
+        } = kept_period(periods, (samples, d));
         if *taps_of != d {
             *low_pass = taps(d);
             *taps_of = d;
@@ -450,6 +479,34 @@ mod tests {
         for (a, b) in own.iter().zip(&kept) {
             assert!((a - b).norm() < 1e-11, "{a} vs {b}");
         }
+    }
+
+    /// Two periods in turn, as a speed's points at the band step and the step of firm contact
+    /// come: each keeps its values, and its lines are those of a thread that saw it alone.
+    #[test]
+    fn two_periods_in_turn_give_the_lines_of_each_alone() {
+        let record: Vec<f64> = (0..1_300).map(|j| (0.013 * j as f64).sin() + 0.1).collect();
+        let (band, firm, third) = (23_520, 9_720, 4_000);
+        let lines = |n: usize| first_lines(&record, n, 900, length(1_300, 900, n));
+        let alone = |n: usize| std::thread::scope(|s| s.spawn(|| lines(n)).join().unwrap());
+        let (band_alone, firm_alone) = (alone(band), alone(firm));
+        for _ in 0..2 {
+            assert_eq!(lines(band), band_alone);
+            assert_eq!(lines(firm), firm_alone);
+        }
+        // A third period takes the room of the oldest, and the newest is still kept.
+        lines(third);
+        assert_eq!(lines(firm), firm_alone);
+        CHIRP.with(|cell| {
+            let kept: Vec<usize> = cell
+                .borrow()
+                .1
+                .periods
+                .iter()
+                .map(|p| p.chirp_key.0)
+                .collect();
+            assert_eq!(kept, [third, firm]);
+        });
     }
 
     #[test]
