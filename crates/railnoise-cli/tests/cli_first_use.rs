@@ -34,8 +34,9 @@ fn the_force_spectrum_starts_at_the_first_harmonic() {
 
 #[test]
 fn a_slow_run_writes_a_decimated_history_unless_asked() {
-    // 5 km/h: a revolution of 2.08 s, about 389 000 steps; the default keeps at most 50 000
-    // rows, the peak force among them.
+    // 5 km/h: a revolution of 2.08 s, 196 000 steps (the force stays above 0.15 W, so the
+    // run takes the peak-force step, 10.6 µs); the default keeps at most 50 000 rows, the
+    // peak force among them.
     let dir = tempfile::tempdir().unwrap();
     let slow = replaced("speed_kmh = 80.0", "speed_kmh = 5.0");
     std::fs::write(dir.path().join("slow.toml"), slow).unwrap();
@@ -47,7 +48,7 @@ fn a_slow_run_writes_a_decimated_history_unless_asked() {
         &std::fs::read_to_string(dir.path().join("out/summary.json")).unwrap(),
     )
     .unwrap();
-    assert!(summary["cases"][0]["steps"].as_u64().unwrap() > 380_000);
+    assert!(summary["cases"][0]["steps"].as_u64().unwrap() > 190_000);
     let largest_force = |csv: &str| {
         csv.lines()
             .skip(1)
@@ -59,7 +60,7 @@ fn a_slow_run_writes_a_decimated_history_unless_asked() {
         dir.path(),
     );
     let full = std::fs::read_to_string(dir.path().join("full/time_history.csv")).unwrap();
-    assert!(full.lines().count() > 380_000);
+    assert!(full.lines().count() > 190_000);
     assert_eq!(
         largest_force(&csv),
         largest_force(&full),

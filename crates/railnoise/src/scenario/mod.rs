@@ -496,9 +496,7 @@ impl Case {
     /// # Errors
     /// As for [`simulate`].
     pub fn run(&self, speed: f64) -> Result<ImpactResponse> {
-        simulate(&self.system, &self.trajectory, speed, &self.options)
-            .map_err(|e| ranges::keyed("[simulation]", ranges::keyed("", e)))
-            .map_err(simulation::naming_the_step)
+        simulate(&self.system, &self.trajectory, speed, &self.options).map_err(naming_the_run)
     }
 
     /// Runs the case at its scenario speed.
@@ -512,6 +510,12 @@ impl Case {
         })?;
         self.run(speed)
     }
+}
+
+/// An error of a case's run named after the scenario's keys (`[simulation] time_step_us` for
+/// a step beyond the stability limit).
+pub(crate) fn naming_the_run(error: Error) -> Error {
+    simulation::naming_the_step(ranges::keyed("[simulation]", ranges::keyed("", error)))
 }
 
 #[cfg(test)]

@@ -39,6 +39,7 @@
 //! # Ok::<(), railnoise::Error>(())
 //! ```
 
+mod band_step;
 mod hybrid;
 mod noise;
 mod outcome;
@@ -50,6 +51,10 @@ mod wheel_radiation;
 
 pub use crate::radiation::{RadiationSettings, RailRadiationRow, SleeperRadiationRow};
 pub use crate::vibration::{ModeKey, WheelRadiationRow, WheelRadiationTable};
+pub use band_step::{
+    accurate_step_for, firm_step_for, largest_step_for, resolving, BAND_STEP_PRODUCT,
+    BAND_TOLERANCE_DB, FIRM_BAND_STEP_PRODUCT, FIRM_CONTACT_FLOOR,
+};
 pub use hybrid::{hybrid_bands, hybrid_case_of, hybrid_models_of, hybrid_study, HybridStudy};
 pub use noise::{
     filter_name, lwa_slope, noise_sources, noise_sweep, noise_sweep_steps, sensitivity,
@@ -57,10 +62,7 @@ pub use noise::{
     NoiseSetup, NoiseSource, NoiseSweepRow, SensitivityRow, SENSITIVITY_OFFSETS_MM,
     SENSITIVITY_PAD_FACTORS,
 };
-pub use outcome::{
-    accurate_step_for, largest_step_for, resolving, run_case, run_cases, CaseOutcome, CaseSpectra,
-    BAND_STEP_PRODUCT, BAND_TOLERANCE_DB, OVERALL_BAND_RANGE_HZ,
-};
+pub use outcome::{run_case, run_cases, CaseOutcome, CaseSpectra, OVERALL_BAND_RANGE_HZ};
 pub use radiation::{radiation_bands, rail_radiation, sleeper_radiation};
 pub use rows::{BandRow, HistoryRows, SweepRow, DEFAULT_HISTORY_ROWS};
 pub use summary::{CaseSummary, ContactLossSummary, ImpactSummaryRow, LevelsSummary, TrackSummary};

@@ -4,8 +4,9 @@
 use crate::error::{Error, Result};
 use crate::interaction::{stability_limit, ImpactResponse, LinearInteraction};
 use crate::roughness::{ImpactSpectra, OverallLevels, RoughnessBand};
-use crate::scenario::Case;
+use crate::scenario::{naming_the_run, Case};
 use crate::spectrum::Band;
+use crate::study::band_step::{resolving, BandRuns};
 
 /// The band range of the overall levels \[Hz\]: section 6.1 compares 20–5000 Hz.
 pub const OVERALL_BAND_RANGE_HZ: [f64; 2] = [20.0, 5000.0];
@@ -71,13 +72,16 @@ pub struct CaseOutcome {
 }
 
 /// Runs a case at a speed [m/s] with its own options and computes its spectra in `bands`;
-/// the automatic step is capped for their levels ([`resolving`]).
+/// the automatic step is capped for their levels ([`resolving`]), and longer while the
+/// contact stays firm ([`firm_step_for`](crate::study::firm_step_for)).
 ///
 /// # Errors
 /// As for [`resolving`], [`Case::run`] and [`CaseSpectra::of`].
 pub fn run_case(case: &Case, speed: f64, bands: &[Band]) -> Result<CaseOutcome> {
     let case = &resolving(case, bands)?;
-    let response = case.run(speed)?;
+    let response = BandRuns::new(case, bands, case.options.clone())
+        .and_then(|runs| runs.run(&case.trajectory, speed))
+        .map_err(naming_the_run)?;
     let peak = response.summary.peak_force.max(case.system.static_load);
     let stability_limit = stability_limit(&case.system, peak)?.limit;
     let spectra = CaseSpectra::of(case, speed, &response, bands)?;
@@ -102,69 +106,4 @@ pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
         run_case(case, speed, bands)
     };
     super::map_in_order(cases, one)
-}
-
-/// The largest step \[s\] whose history resolves every band: 1/(2 f_upper) of the highest.
-pub fn largest_step_for(bands: &[Band]) -> Option<f64> {
-    highest_edge(bands).map(|upper| 0.5 / upper)
-}
-
-/// The product f_upper h of the highest band's upper edge and the step at which an automatic
-/// step gives band levels to [`BAND_TOLERANCE_DB`].
-///
-/// The levels' error comes from where contact is lost: there the Hertz force f ∝ δ^{3/2} has
-/// lines falling as ω^{−5/2}, and both RK4 across the event and the transform of its samples
-/// err by O((ωh)^{5/2}) (the kinks of x₀ are exact, [`crate::spectrum::SlopeJump`]; without
-/// loss of contact the error at the automatic step is below 1e-4 dB). By step halving over
-/// the 240 paper cases (Fig. 13's flats, 10–200 km/h, 25–100 kN; `tests/step_accuracy.rs`),
-/// the worst band error is 0.013 dB at f_upper h = 0.058 (the 10 kHz band, 5.2 µs), so at 0.05
-/// it is 0.013 × (0.05/0.058)^{5/2} ≈ 0.009 dB.
-pub const BAND_STEP_PRODUCT: f64 = 0.05;
-
-/// The tolerance of the band levels of a run at the automatic step \[dB\].
-pub const BAND_TOLERANCE_DB: f64 = 0.01;
-
-/// The largest automatic step \[s\] for band levels to [`BAND_TOLERANCE_DB`] up to the highest
-/// band: [`BAND_STEP_PRODUCT`]/f_upper.
-pub fn accurate_step_for(bands: &[Band]) -> Option<f64> {
-    highest_edge(bands).map(|upper| BAND_STEP_PRODUCT / upper)
-}
-
-fn highest_edge(bands: &[Band]) -> Option<f64> {
-    let upper = bands.iter().map(|b| b.upper).fold(0.0, f64::max);
-    (upper > 0.0).then_some(upper)
-}
-
-/// The case with its automatic step capped so that its history resolves `bands`, with their
-/// levels to [`BAND_TOLERANCE_DB`] ([`accurate_step_for`]); a step the user gave must resolve
-/// them ([`largest_step_for`]), and is otherwise kept.
-///
-/// # Errors
-/// [`Error::TimeStepTooCoarseForBands`] for a stable user step too coarse for them; a system
-/// whose eigenvalues cannot be computed.
-pub fn resolving(case: &Case, bands: &[Band]) -> Result<Case> {
-    let Some(largest) = largest_step_for(bands) else {
-        return Ok(case.clone());
-    };
-    if let Some(step) = case.options.time_step {
-        // The run divides a revolution into whole steps no longer than the one asked for. An
-        // unstable step is the run's to refuse, with the stability limit: that is the first
-        // thing to fix.
-        let stable = stability_limit(&case.system, case.system.static_load)?.limit;
-        if step > largest && step <= stable {
-            let band = bands.iter().max_by(|a, b| a.upper.total_cmp(&b.upper));
-            let band = band.expect("bands are not empty when a largest step exists");
-            return Err(Error::TimeStepTooCoarseForBands {
-                // Rounded to a billionth of a µs: the number as the user typed it, not its
-                // binary round trip through seconds.
-                time_step_us: (step * 1e15).round() / 1e9,
-                band_hz: band.nominal,
-                upper_edge_hz: band.upper,
-                largest_step_us: largest * 1e6,
-            });
-        }
-    }
-    let mut case = case.clone();
-    case.options.max_automatic_step = accurate_step_for(bands);
-    Ok(case)
 }

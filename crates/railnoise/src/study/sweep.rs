@@ -2,10 +2,10 @@
 //! revolution (Fig. 13 and the levels of section 6.1).
 
 use crate::error::Result;
-use crate::interaction::{ImpactSummary, Simulator};
+use crate::interaction::ImpactSummary;
 use crate::scenario::{naming_the_step, Case};
 use crate::spectrum::Band;
-use crate::study::outcome::resolving;
+use crate::study::band_step::{resolving, BandRuns};
 use crate::study::CaseSpectra;
 use crate::units::KN;
 
@@ -92,9 +92,8 @@ fn sweep_keeping(
             // The spectra need the force and x₀ of the whole revolution, which the settled
             // tail gives in closed form once the impact has died down.
             let options = loaded.options.clone().for_spectra();
-            let simulator =
-                Simulator::new(loaded.system.clone(), options).map_err(naming_the_step)?;
-            prepared.push((loaded, load_kn, simulator));
+            let runs = BandRuns::new(&loaded, bands, options).map_err(naming_the_step)?;
+            prepared.push((loaded, load_kn, runs));
         }
     }
     // Run a speed's cases and loads one after the other: they share the revolution's count of
@@ -102,20 +101,19 @@ fn sweep_keeping(
     // records' lengths agree) filter kept per thread serve them all. The points are returned
     // case by case, load by load, speed by speed.
     let (cases_len, loads, speeds) = (cases.len(), loads_kn.len(), speeds_kmh.len());
-    let points: Vec<(usize, &Case, &Simulator, f64, f64)> = (0..speeds)
+    let points: Vec<(usize, &Case, &BandRuns, f64, f64)> = (0..speeds)
         .flat_map(|s| (0..cases_len).flat_map(move |c| (0..loads).map(move |l| (c, s, l))))
         .map(|(c, s, l)| {
-            let (case, load_kn, simulator) = &prepared[c * loads + l];
+            let (case, load_kn, runs) = &prepared[c * loads + l];
             let returned_at = (c * loads + l) * speeds + s;
-            (returned_at, case, simulator, *load_kn, speeds_kmh[s])
+            (returned_at, case, runs, *load_kn, speeds_kmh[s])
         })
         .collect();
-    let one =
-        |&(at, case, simulator, load_kn, speed_kmh): &(usize, &Case, &Simulator, f64, f64)| {
-            let point = run_point(case, simulator, load_kn, speed_kmh, bands, kept);
-            progress();
-            point.map(|point| (at, point))
-        };
+    let one = |&(at, case, runs, load_kn, speed_kmh): &(usize, &Case, &BandRuns, f64, f64)| {
+        let point = run_point(case, runs, load_kn, speed_kmh, bands, kept);
+        progress();
+        point.map(|point| (at, point))
+    };
     let mut run = super::map_in_order(&points, one)?;
     run.sort_unstable_by_key(|&(at, _)| at);
     Ok(run.into_iter().map(|(_, point)| point).collect())
@@ -123,7 +121,7 @@ fn sweep_keeping(
 
 fn run_point(
     case: &Case,
-    simulator: &Simulator,
+    runs: &BandRuns,
     load_kn: f64,
     speed_kmh: f64,
     bands: &[Band],
@@ -131,7 +129,7 @@ fn run_point(
 ) -> Result<SweepPoint> {
     // Divided, not multiplied by 1/3.6: the speeds of a sweep and of `run` agree to the bit.
     let speed = speed_kmh / 3.6;
-    let response = simulator.run(&case.trajectory, speed)?;
+    let response = runs.run(&case.trajectory, speed)?;
     let mut spectra = CaseSpectra::of(case, speed, &response, bands)?;
     if let Kept::Levels = kept {
         spectra.spectra.drop_lines();
