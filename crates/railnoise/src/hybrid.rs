@@ -128,8 +128,9 @@ pub struct HybridComparison {
     pub bands: Vec<HybridBand>,
     /// Revolutions integrated in the direct run and in the simple-wheel run.
     pub revolutions: [usize; 2],
-    /// Relative change of the state over the last revolution, direct and simple-wheel run.
-    pub periodic_change: [f64; 2],
+    /// Relative change of the state over the last revolution, direct and simple-wheel run
+    /// (None for a run of one revolution).
+    pub periodic_change: [Option<f64>; 2],
 }
 
 /// The worst bands of a comparison over a frequency range (section 5.3 judges 25–5000 Hz).

@@ -27,7 +27,7 @@ fn fig16_direct_and_hybrid_agree_and_the_correction_is_at_the_resonance() {
     assert!(comparison
         .periodic_change
         .iter()
-        .all(|&c| c <= PERIODIC_TOLERANCE));
+        .all(|c| c.is_some_and(|c| c <= PERIODIC_TOLERANCE)));
     // "The result from the two methods (direct and hybrid) agree closely": 1 dB per band.
     let (error, band) = worst(&comparison.bands, HybridBand::error_db);
     assert!(

@@ -196,7 +196,7 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             Revolutions::UntilPeriodic { tolerance, .. } => Some(tolerance),
         };
         // The change over a revolution needs the range of each state; a single revolution
-        // does without (and reports NaN).
+        // does without (and reports none).
         let track_range = tolerance.is_some() || count > 1;
         let mut y = self.kernel.state_from(&self.simulator.equilibrium);
         for revolution in 0..count {
@@ -211,11 +211,15 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
             y = state.y;
             let outcome = state.finish();
             let len = self.kernel.len();
-            let change = outcome.range.as_ref().map_or(f64::NAN, |range| {
-                relative_change(start.as_ref(), y.as_ref(), range.as_ref(), len)
-            });
-            let periodic = tolerance.is_some_and(|tol| revolution > 0 && change <= tol);
-            if let (Some(tol), true, false) = (tolerance, last, periodic) {
+            let change = outcome
+                .range
+                .as_ref()
+                .map(|range| relative_change(start.as_ref(), y.as_ref(), range.as_ref(), len));
+            let periodic = match (tolerance, change) {
+                (Some(tol), Some(change)) => revolution > 0 && change <= tol,
+                _ => false,
+            };
+            if let (Some(tol), Some(change), true, false) = (tolerance, change, last, periodic) {
                 return Err(Error::NotPeriodic {
                     revolutions: count,
                     change,
@@ -229,7 +233,12 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
         unreachable!("the loop returns on its last revolution")
     }
 
-    fn response(&self, outcome: Revolution<S>, revolutions: usize, change: f64) -> ImpactResponse {
+    fn response(
+        &self,
+        outcome: Revolution<S>,
+        revolutions: usize,
+        change: Option<f64>,
+    ) -> ImpactResponse {
         ImpactResponse {
             summary: outcome.summary,
             history: outcome.history,

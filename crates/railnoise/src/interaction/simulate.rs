@@ -134,8 +134,9 @@ pub struct ImpactResponse {
     pub revolutions: usize,
     /// Relative change of the state over the last revolution (see [`Revolutions`]): the
     /// largest change of a state from the revolution's start to its end over that state's
-    /// range of motion during it. NaN for a single revolution.
-    pub periodic_change: f64,
+    /// range of motion during it. None for a single revolution, which has no range tracked
+    /// (so that a response equals its copy: a NaN would not).
+    pub periodic_change: Option<f64>,
     /// RK4 steps taken in all.
     pub steps: usize,
     /// The closed-form rest of the revolution's contact force after the recorded history,
@@ -375,6 +376,29 @@ mod tests {
                 .unwrap(),
             None
         );
+    }
+
+    /// One revolution has no change over a revolution to report, and its response equals
+    /// its copy (a NaN in it would make it unequal to itself); two report a finite change.
+    #[test]
+    fn a_single_revolution_reports_no_change_and_equals_its_copy() {
+        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
+        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let two = reference_simulator(DEFAULT_MAX_STEPS);
+        let one = Simulator::new(
+            two.system.clone(),
+            SimulationOptions {
+                revolutions: Revolutions::Count(1),
+                ..two.options.clone()
+            },
+        )
+        .unwrap();
+        let single = one.run(&trajectory, 80.0 / 3.6).unwrap();
+        assert_eq!(single.revolutions, 1);
+        assert_eq!(single.periodic_change, None);
+        assert_eq!(single, single.clone());
+        let change = two.run(&trajectory, 80.0 / 3.6).unwrap().periodic_change;
+        assert!(change.is_some_and(f64::is_finite), "{change:?}");
     }
 
     #[test]
