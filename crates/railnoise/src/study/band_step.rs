@@ -184,12 +184,11 @@ mod tests {
         let fast = runs.run(&case.trajectory, 80.0 / 3.6).unwrap();
         assert!(fast.summary.loss_of_contact_count() > 0);
         let banded = runs.banded.run(&case.trajectory, 80.0 / 3.6).unwrap();
-        // Field by field: a single revolution's periodic change is NaN, never equal to itself.
-        let same = fast.summary == banded.summary
-            && fast.history == banded.history
-            && (fast.time_step, fast.steps) == (banded.time_step, banded.steps)
-            && fast.tail == banded.tail;
-        assert!(same, "the run that lost contact is not the band step's");
+        // Not assert_eq: a history's difference would print tens of thousands of samples.
+        assert!(
+            fast == banded,
+            "the run that lost contact is not the band step's"
+        );
     }
 
     #[test]
