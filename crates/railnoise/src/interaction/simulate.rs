@@ -274,6 +274,16 @@ impl Simulator {
         self.checked(response, grid).map(Some)
     }
 
+    /// Whether a run at a speed [m/s] is within [`SimulationOptions::max_steps`], without
+    /// running it.
+    ///
+    /// # Errors
+    /// A non-positive speed; more steps than [`SimulationOptions::max_steps`], as
+    /// [`Simulator::run`] would report them.
+    pub fn check_work(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<()> {
+        self.grid(trajectory, speed).map(|_| ())
+    }
+
     /// The grid of a run at a speed [m/s].
     ///
     /// # Errors

@@ -147,6 +147,9 @@ impl BandRuns {
     /// # Errors
     /// As for [`Simulator::run`].
     pub(crate) fn run(&self, trajectory: &WheelTrajectory, speed: f64) -> Result<ImpactResponse> {
+        // The work allowed is that of the band step, which any run may fall back to: a run
+        // too long for it is refused with its count, whether or not its contact stays firm.
+        self.banded.check_work(trajectory, speed)?;
         if let Some(firm) = &self.firm {
             if let Some(response) = firm.run_above(trajectory, speed, self.floor)? {
                 return Ok(response);
@@ -197,5 +200,22 @@ mod tests {
         assert!(runs.firm.is_none());
         let response = runs.run(&case.trajectory, 10.0 / 3.6).unwrap();
         assert!(response.time_step <= 4e-6);
+    }
+
+    /// At 10 km/h the firm step would take some 98 000 steps and the band step some 237 000:
+    /// a limit between them refuses the run with the band step's count, though contact stays
+    /// firm, since any run may fall back to it.
+    #[test]
+    fn the_work_allowed_is_the_band_steps() {
+        let (case, runs) = reference_runs(|options| options.max_steps = 150_000);
+        let error = runs.run(&case.trajectory, 10.0 / 3.6).unwrap_err();
+        let Error::TooMuchWork { steps, step_us, .. } = error else {
+            panic!("{error}");
+        };
+        assert!(steps > 200_000.0, "{steps} steps");
+        assert!(
+            (step_us - runs.banded.target_step() * 1e6).abs() < 0.01,
+            "{step_us} µs"
+        );
     }
 }
