@@ -70,6 +70,10 @@ pub use sweep::{sweep, sweep_levels, SweepPoint};
 pub use wheel_radiation::{wheel_meridian, wheel_radiation};
 
 /// `f` over `items`, in order: in parallel with the `parallel` feature, else one by one.
+///
+/// The error is that of the first item in order that fails, as one by one, whichever thread
+/// meets a failure first: items after the first failure met so far are skipped, and those
+/// before it still run, so that the lowest failing item always runs and reports.
 fn map_in_order<T: Sync, R: Send>(
     items: &[T],
     f: impl Fn(&T) -> crate::Result<R> + Sync + Send,
@@ -77,10 +81,57 @@ fn map_in_order<T: Sync, R: Send>(
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
-        items.par_iter().map(f).collect()
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let first_failure = AtomicUsize::new(usize::MAX);
+        let results: Vec<Option<crate::Result<R>>> = items
+            .par_iter()
+            .enumerate()
+            .map(|(i, item)| {
+                if i > first_failure.load(Ordering::Relaxed) {
+                    return None;
+                }
+                let result = f(item);
+                if result.is_err() {
+                    first_failure.fetch_min(i, Ordering::Relaxed);
+                }
+                Some(result)
+            })
+            .collect();
+        results.into_iter().flatten().collect()
     }
     #[cfg(not(feature = "parallel"))]
     {
         items.iter().map(f).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::Error;
+    use std::time::Duration;
+
+    /// Items 10 and 70 of 80 fail; the first is slow, the second fast, so that a thread
+    /// meets the later failure first: the error is still item 10's, in every run (a test that
+    /// tells the orders apart with two threads or more, as here and in CI).
+    #[test]
+    fn the_first_failure_in_order_is_reported() {
+        let items: Vec<usize> = (0..80).collect();
+        for _ in 0..5 {
+            let error = map_in_order(&items, |&i| match i {
+                10 => {
+                    std::thread::sleep(Duration::from_millis(30));
+                    Err(Error::Numerical(format!("item {i}")))
+                }
+                70 => Err(Error::Numerical(format!("item {i}"))),
+                _ => Ok(i),
+            })
+            .unwrap_err();
+            assert_eq!(
+                error.to_string(),
+                Error::Numerical("item 10".into()).to_string()
+            );
+        }
+        assert_eq!(map_in_order(&items, |&i| Ok(2 * i)).unwrap()[79], 158);
     }
 }
