@@ -84,18 +84,23 @@ fn sweep_keeping(
     kept: Kept,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepPoint>> {
-    let mut prepared = Vec::with_capacity(cases.len() * loads_kn.len());
-    for case in cases {
-        let case = &resolving(case, bands)?;
-        for &load_kn in loads_kn {
-            let loaded = case.with_load(load_kn * KN)?;
-            // The spectra need the force and x₀ of the whole revolution, which the settled
-            // tail gives in closed form once the impact has died down.
-            let options = loaded.options.clone().for_spectra();
-            let runs = BandRuns::new(&loaded, bands, options).map_err(naming_the_step)?;
-            prepared.push((loaded, load_kn, runs));
-        }
-    }
+    let resolved = cases
+        .iter()
+        .map(|case| resolving(case, bands))
+        .collect::<Result<Vec<_>>>()?;
+    // Each case and load prepared on its own thread: an equilibrium and a settle bound apiece.
+    let pairs: Vec<(&Case, f64)> = resolved
+        .iter()
+        .flat_map(|case| loads_kn.iter().map(move |&load_kn| (case, load_kn)))
+        .collect();
+    let prepared = super::map_in_order(&pairs, |&(case, load_kn)| {
+        let loaded = case.with_load(load_kn * KN)?;
+        // The spectra need the force and x₀ of the whole revolution, which the settled tail
+        // gives in closed form once the impact has died down.
+        let options = loaded.options.clone().for_spectra();
+        let runs = BandRuns::new(&loaded, bands, options).map_err(naming_the_step)?;
+        Ok((loaded, load_kn, runs))
+    })?;
     // Run a speed's cases and loads one after the other: they share the revolution's count of
     // steps, so the spectra's transform plans, chirp values, line factors and (where the
     // records' lengths agree) filter kept per thread serve them all. The points are returned
