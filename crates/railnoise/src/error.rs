@@ -377,7 +377,7 @@ pub enum Error {
         limit: u64,
         /// The speed [km/h].
         speed_kmh: f64,
-        /// The step \[µs\].
+        /// The step the run would take \[µs\]: the revolution over its count of steps.
         step_us: f64,
         /// Whether the step is the automatic one (set by the stiffest part of the system).
         automatic_step: bool,

@@ -36,6 +36,8 @@ const HISTORY_BYTES_PER_STEP: f64 = 7.0 * 8.0;
 /// The work of a run, counted in f64.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WorkEstimate {
+    /// One revolution \[s\].
+    pub period: f64,
     /// RK4 steps a revolution, ⌈T/h⌉ (at least [`MIN_STEPS_PER_REVOLUTION`]).
     pub steps_per_revolution: f64,
     /// Revolutions integrated at most.
@@ -56,6 +58,7 @@ impl WorkEstimate {
         record_history: bool,
     ) -> Self {
         WorkEstimate {
+            period,
             steps_per_revolution: (period / step).ceil().max(MIN_STEPS_PER_REVOLUTION),
             revolutions,
             states,
@@ -86,13 +89,21 @@ impl WorkEstimate {
         let steps = self.steps();
         // A NaN count is refused as well as a large one.
         if steps.is_nan() || steps > limit as f64 {
+            // The run's step is its revolution over its count, which the automatic step rounds
+            // up to an FFT-friendly one; the step asked for where the count is beyond numbers.
+            let run_step = self.period / self.steps_per_revolution;
+            let run_step = if run_step > 0.0 && run_step.is_finite() {
+                run_step
+            } else {
+                step
+            };
             return Err(Error::TooMuchWork {
                 steps,
                 limit,
                 speed_kmh: speed * 3.6,
-                step_us: step * 1e6,
+                step_us: run_step * 1e6,
                 automatic_step: automatic,
-                revolution_ms: self.steps_per_revolution * step * 1e3,
+                revolution_ms: self.period * 1e3,
                 revolutions: self.revolutions,
                 states: self.states,
                 history_mb: self.history_bytes() / 1e6,
@@ -226,6 +237,27 @@ mod tests {
         let three = WorkEstimate::new(1.0, 5e-6, 3, 8, false);
         assert_eq!(three.steps(), 600_000.0);
         assert_eq!(three.history_bytes(), 0.0);
+    }
+
+    /// A refusal states the revolution as it is and the step the run would take, not the
+    /// count rounded up times the step asked for (which gave 1047 ms for this 1040.5 ms).
+    #[test]
+    fn a_refusal_gives_the_revolution_and_the_runs_step() {
+        let (period, asked) = (1.0405, 4.456e-6);
+        let mut work = WorkEstimate::new(period, asked, 1, 8, true);
+        work.steps_per_revolution = fft_friendly_count(work.steps_per_revolution);
+        assert!(work.steps_per_revolution > (period / asked).ceil());
+        let Err(Error::TooMuchWork {
+            step_us,
+            revolution_ms,
+            ..
+        }) = work.within(10_000, 2.78, asked, true)
+        else {
+            panic!("refused");
+        };
+        assert_eq!(revolution_ms, period * 1e3);
+        assert_eq!(step_us, period / work.steps_per_revolution * 1e6);
+        assert!(step_us < asked * 1e6);
     }
 
     #[test]

@@ -202,7 +202,7 @@ mod tests {
         assert!(response.time_step <= 4e-6);
     }
 
-    /// At 10 km/h the firm step would take some 98 000 steps and the band step some 237 000:
+    /// At 10 km/h the firm step would take some 98 000 steps and the band step some 235 000:
     /// a limit between them refuses the run with the band step's count, though contact stays
     /// firm, since any run may fall back to it.
     #[test]
@@ -213,8 +213,10 @@ mod tests {
             panic!("{error}");
         };
         assert!(steps > 200_000.0, "{steps} steps");
+        // The band step, shortened by the revolution's FFT-friendly count (by under 1 %).
+        let band_us = runs.banded.target_step() * 1e6;
         assert!(
-            (step_us - runs.banded.target_step() * 1e6).abs() < 0.01,
+            (0.99 * band_us..=band_us).contains(&step_us),
             "{step_us} µs"
         );
     }
