@@ -39,14 +39,14 @@ pub(super) fn with_shape(
         },
         ContactLaw::Linear { stiffness } => {
             let law = LinearLaw { stiffness };
-            return integrate(Run::new(simulator, trajectory, (grid, floor), dynamic, law));
+            return integrate(Run::new(simulator, trajectory, grid, floor, dynamic, law));
         }
     };
     macro_rules! shapes {
         ($(($m:literal, $t:literal)),*) => {
             match (system.mass_count(), system.track.order()) {
-                $(($m, $t) => integrate(Run::new(simulator, trajectory, (grid, floor), Fixed::<$m, $t, { 2 * $m + $t }>, hertz)),)*
-                _ => integrate(Run::new(simulator, trajectory, (grid, floor), dynamic, hertz)),
+                $(($m, $t) => integrate(Run::new(simulator, trajectory, grid, floor, Fixed::<$m, $t, { 2 * $m + $t }>, hertz)),)*
+                _ => integrate(Run::new(simulator, trajectory, grid, floor, dynamic, hertz)),
             }
         };
     }
@@ -163,7 +163,8 @@ impl<'a, S: Shape, L: Law> Run<'a, S, L> {
     fn new(
         simulator: &'a Simulator,
         trajectory: &'a WheelTrajectory,
-        (grid, floor): (Grid, f64),
+        grid: Grid,
+        floor: f64,
         shape: S,
         law: L,
     ) -> Self {

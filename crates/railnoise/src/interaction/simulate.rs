@@ -221,16 +221,16 @@ impl Simulator {
         self.target_step
     }
 
-    /// This simulator with its automatic step capped at `cap` \[s\] instead (`None`: not
-    /// capped), everything else as prepared; `None` for a simulator with a user step.
-    pub fn with_automatic_cap(&self, cap: Option<f64>) -> Option<Simulator> {
+    /// This simulator with its automatic step capped at `cap` \[s\] instead, everything else
+    /// as prepared; `None` for a simulator with a user step.
+    pub fn with_automatic_cap(&self, cap: f64) -> Option<Simulator> {
         self.automatic_step?;
         let options = SimulationOptions {
-            max_automatic_step: cap,
+            max_automatic_step: Some(cap),
             ..self.options.clone()
         };
         Some(Simulator {
-            target_step: capped(None, self.automatic_step, cap),
+            target_step: capped(None, self.automatic_step, Some(cap)),
             options,
             ..self.clone()
         })
@@ -362,12 +362,17 @@ mod tests {
         Simulator::new(system, options).unwrap()
     }
 
+    /// The reference 2 mm rounded flat of 121 mm on a wheel of 0.46 m radius.
+    fn reference_flat() -> WheelTrajectory {
+        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
+        WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap()
+    }
+
     /// A run above a floor is the run itself, or nothing once the force goes below the floor,
     /// whether at a step or between steps.
     #[test]
     fn a_run_above_a_floor_is_the_run_or_nothing() {
-        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
-        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let trajectory = reference_flat();
         let simulator = reference_simulator(DEFAULT_MAX_STEPS);
         let speed = 10.0 / 3.6;
         let whole = simulator.run(&trajectory, speed).unwrap();
@@ -392,8 +397,7 @@ mod tests {
     /// its copy (a NaN in it would make it unequal to itself); two report a finite change.
     #[test]
     fn a_single_revolution_reports_no_change_and_equals_its_copy() {
-        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
-        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let trajectory = reference_flat();
         let two = reference_simulator(DEFAULT_MAX_STEPS);
         let one = Simulator::new(
             two.system.clone(),
@@ -413,8 +417,7 @@ mod tests {
 
     #[test]
     fn a_raised_max_steps_lets_a_refused_run_through() {
-        let flat = ParabolicFlat::rounded_flat(2e-3, 0.121, 0.46).unwrap();
-        let trajectory = WheelTrajectory::single(Defect::RoundedFlat(flat), 0.46).unwrap();
+        let trajectory = reference_flat();
         let speed = 80.0 / 3.6;
         // Two revolutions of about 12 200 steps each (0.13 s at 10.7 µs).
         let steps = reference_simulator(1)

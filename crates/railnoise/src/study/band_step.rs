@@ -133,7 +133,7 @@ impl BandRuns {
     pub(crate) fn new(case: &Case, bands: &[Band], options: SimulationOptions) -> Result<Self> {
         let banded = Simulator::new(case.system.clone(), options)?;
         let firm = firm_step_for(bands)
-            .and_then(|cap| banded.with_automatic_cap(Some(cap)))
+            .and_then(|cap| banded.with_automatic_cap(cap))
             .filter(|firm| firm.target_step() > banded.target_step());
         Ok(BandRuns {
             firm,

@@ -193,7 +193,7 @@ impl CaseSummary {
             stability_limit_us: outcome.stability_limit * 1e6,
             revolution_ms: case.trajectory.circumference() / outcome.speed * 1e3,
             revolutions: r.revolutions,
-            periodic_change: r.periodic_change.filter(|c| c.is_finite()),
+            periodic_change: r.periodic_change.and_then(finite),
             steps: r.steps,
             track: TrackSummary::of(case),
             levels_20_5000_hz: Some(LevelsSummary::of(&outcome.spectra.overall)),
