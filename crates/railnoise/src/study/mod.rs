@@ -83,8 +83,12 @@ fn map_in_order<T: Sync, R: Send>(
         use rayon::prelude::*;
         use std::sync::atomic::{AtomicUsize, Ordering};
         let first_failure = AtomicUsize::new(usize::MAX);
+        // One item a piece: rayon otherwise runs runs of items that no other thread can take
+        // a share of, and one thread ran up to the last 11 ms of a 240-point sweep alone. The
+        // items are runs of 0.3–4 ms, against some microseconds a piece for the split.
         let results: Vec<Option<crate::Result<R>>> = items
             .par_iter()
+            .with_max_len(1)
             .enumerate()
             .map(|(i, item)| {
                 if i > first_failure.load(Ordering::Relaxed) {
@@ -133,5 +137,33 @@ mod tests {
             );
         }
         assert_eq!(map_in_order(&items, |&i| Ok(2 * i)).unwrap()[79], 158);
+    }
+
+    /// While one thread is held up by a long item, the other takes every item left, however
+    /// they were split: none waits behind the long one.
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn no_item_waits_behind_a_long_one() {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let items: Vec<usize> = (0..64).collect();
+        let threads = pool.install(|| {
+            map_in_order(&items, |&i| {
+                if i == 0 {
+                    std::thread::sleep(Duration::from_millis(100));
+                }
+                Ok(rayon::current_thread_index())
+            })
+            .unwrap()
+        });
+        let behind: Vec<usize> = (1..items.len())
+            .filter(|&i| threads[i] == threads[0])
+            .collect();
+        assert!(
+            behind.is_empty(),
+            "items {behind:?} ran after item 0 on its thread"
+        );
     }
 }
