@@ -289,27 +289,60 @@ fn roll_back(installed: &[&str], previous: &Path, directory: &Path) {
 
 /// Refuses a table holding a non-finite number: no output may, and one that would comes from
 /// inputs beyond what the model can represent (JSON writes such values as null already).
+///
+/// Such a cell spells `inf`, `infinity` or `NaN` (in any case, signed or not), so a table
+/// without the letters `inf` or `nan` in a row anywhere holds none, and only a table with
+/// them is parsed cell by cell: parsing every one of a sweep's 10⁵ numbers took a twentieth
+/// of a 240-point sweep on two cores.
 fn check_finite(name: &str, contents: &[u8]) -> Result<()> {
-    if !name.ends_with(".csv") {
+    if !name.ends_with(".csv") || !spells_inf_or_nan(contents) {
         return Ok(());
     }
     let mut reader = csv::Reader::from_reader(contents);
-    let header = reader.headers().cloned().unwrap_or_default();
-    for (row, record) in reader.records().enumerate() {
-        let Ok(record) = record else { continue };
-        for (column, cell) in record.iter().enumerate() {
-            if cell.parse::<f64>().is_ok_and(|v| !v.is_finite()) {
-                return Err(InputError(format!(
-                    "{name}, row {}, column {}: {cell}; the inputs lead beyond the numbers the \
-                     model can represent (nothing was written): check the values that feed it",
-                    row + 1,
-                    header.get(column).unwrap_or("?")
-                ))
-                .into());
+    let header = reader.byte_headers().cloned().unwrap_or_default();
+    let mut record = csv::ByteRecord::new();
+    let mut row = 0;
+    loop {
+        match reader.read_byte_record(&mut record) {
+            Ok(false) => return Ok(()),
+            Ok(true) => {}
+            Err(_) => {
+                row += 1;
+                continue;
             }
         }
+        row += 1;
+        if let Some(column) = record.iter().position(non_finite) {
+            let cell = String::from_utf8_lossy(&record[column]);
+            let column = header.get(column).map(String::from_utf8_lossy);
+            return Err(InputError(format!(
+                "{name}, row {row}, column {}: {cell}; the inputs lead beyond the numbers the \
+                 model can represent (nothing was written): check the values that feed it",
+                column.as_deref().unwrap_or("?"),
+            ))
+            .into());
+        }
     }
-    Ok(())
+}
+
+/// Whether `text` holds `inf` or `nan` in any case: both have an `n`, which is looked for
+/// first.
+fn spells_inf_or_nan(text: &[u8]) -> bool {
+    let spells = |at: usize, word: &[u8; 3]| {
+        text.get(at..at + 3)
+            .is_some_and(|w| w.iter().zip(word).all(|(a, b)| a | 0x20 == *b))
+    };
+    (0..text.len())
+        .any(|p| text[p] | 0x20 == b'n' && ((p >= 1 && spells(p - 1, b"inf")) || spells(p, b"nan")))
+}
+
+/// Whether a cell is a number that is not finite.
+fn non_finite(cell: &[u8]) -> bool {
+    cell.iter().any(|b| matches!(b, b'i' | b'I' | b'n' | b'N'))
+        && std::str::from_utf8(cell)
+            .ok()
+            .and_then(|text| text.parse::<f64>().ok())
+            .is_some_and(|v| !v.is_finite())
 }
 
 #[cfg(test)]
@@ -333,6 +366,13 @@ mod tests {
             "empty and huge are finite"
         );
         assert!(check_finite("x.csv", b"a\nNaN\n").is_err());
+        // Words with the letters are parsed, and are finite if they are not numbers.
+        assert!(check_finite("x.csv", b"defect,v\ninfill,1\nbanana,2\n").is_ok());
+        let err = check_finite("x.csv", b"defect,v\nnew-flat,1\nnew-flat,-INF\n").unwrap_err();
+        assert!(
+            err.to_string().contains("x.csv, row 2, column v: -INF"),
+            "{err}"
+        );
         assert!(check_finite("x.svg", b"inf").is_ok());
     }
 
