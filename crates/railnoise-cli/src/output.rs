@@ -385,7 +385,9 @@ mod tests {
         // b.csv was never written: its flush fails, and says which it was.
         let (at, error) = Disk.make_durable(&paths).unwrap_err();
         assert_eq!((at, error.kind()), (1, io::ErrorKind::NotFound));
-        assert!(Disk.make_durable(&[paths[0].clone(), paths[2].clone()]).is_ok());
+        assert!(Disk
+            .make_durable(&[paths[0].clone(), paths[2].clone()])
+            .is_ok());
     }
 
     #[test]

@@ -286,26 +286,36 @@ impl LineSpectrum {
         Ok(bands
             .iter()
             .map(|&band| {
-                // The first line at or above the lower edge; line 0 (the mean) is in no band.
-                let first = ((band.lower / self.fundamental).floor() as usize).max(1);
-                let (mut mean_square, mut lines) = (0.0, 0);
-                for m in first..self.lines.len() {
-                    let frequency = self.frequency(m);
-                    if frequency >= band.upper {
-                        break;
-                    }
-                    if band.contains(frequency) {
-                        mean_square += self.lines[m].norm_sqr();
-                        lines += 1;
-                    }
-                }
+                // Line 0 (the mean) is in no band. The lines in it are those from the first at
+                // or above its lower edge to the first at or above its upper edge, summed in
+                // turn.
+                let first = self.first_line_at_or_above(band.lower, 1);
+                let end = self.first_line_at_or_above(band.upper, first);
+                let in_band = &self.lines[first..end];
                 BandLevel {
                     band,
-                    mean_square,
-                    lines,
+                    // From +0: an empty band's mean square is 0, as before (a float sum starts
+                    // from −0).
+                    mean_square: in_band.iter().fold(0.0, |sum, a| sum + a.norm_sqr()),
+                    lines: in_band.len(),
                 }
             })
             .collect())
+    }
+
+    /// The first line m ≥ `from` whose frequency m f₁ (as [`LineSpectrum::frequency`] computes
+    /// it) is at or above `edge` \[Hz\], or the count of lines: from the quotient, corrected by
+    /// the lines' own frequencies.
+    fn first_line_at_or_above(&self, edge: f64, from: usize) -> usize {
+        let len = self.lines.len();
+        let mut m = ((edge / self.fundamental).floor() as usize).clamp(from, len.max(from));
+        while m > from && self.frequency(m - 1) >= edge {
+            m -= 1;
+        }
+        while m < len && self.frequency(m) < edge {
+            m += 1;
+        }
+        m.min(len).max(from.min(len))
     }
 }
 
@@ -423,6 +433,36 @@ mod tests {
         let err = spectrum.band_levels(&[Band::from_index(20)]).unwrap_err();
         assert!(matches!(err, Error::BandNotResolved { .. }), "{err}");
         assert!(err.to_string().contains("100000 Hz band"), "{err}");
+    }
+
+    proptest::proptest! {
+        /// The lines in a band are those that pass the band's own test, one by one, summed in
+        /// turn from zero: the same bits, for any fundamental (lines on edges among them).
+        #[test]
+        fn the_band_sums_are_those_of_the_lines_tested_one_by_one(
+            fundamental in 0.05f64..300.0,
+            count in 0usize..3000,
+            on_edge in proptest::bool::ANY,
+        ) {
+            let fundamental = if on_edge { Band::from_index(-3).lower / 7.0 } else { fundamental };
+            let spectrum = LineSpectrum {
+                fundamental,
+                lines: (0..count).map(|m| Complex64::new((m as f64).sin(), 0.3)).collect(),
+                upper_limit: f64::INFINITY,
+            };
+            let bands = crate::spectrum::third_octave_bands();
+            for (band, level) in bands.iter().zip(spectrum.band_levels(&bands).unwrap()) {
+                let (mut mean_square, mut lines) = (0.0, 0);
+                for m in 1..count {
+                    if band.contains(spectrum.frequency(m)) {
+                        mean_square += spectrum.lines[m].norm_sqr();
+                        lines += 1;
+                    }
+                }
+                proptest::prop_assert_eq!(level.lines, lines);
+                proptest::prop_assert_eq!(level.mean_square.to_bits(), mean_square.to_bits());
+            }
+        }
     }
 
     #[test]
