@@ -11,9 +11,13 @@
 //! | rounded flat | eq. (4) | eqs. (A1)–(A5) |
 //! | rail dip | eqs. (6) | eq. (5) |
 //! | measured | rolling-circle envelope | sampled |
+//!
+//! The Fourier series of a wheel's trajectory over a revolution is known in closed form for
+//! the flats of eq. (4) ([`WheelTrajectory::fourier_coefficients`]).
 
 mod envelope;
 mod flat;
+mod fourier;
 mod profile;
 mod rail_dip;
 mod table;

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 
+use crate::geometry::WheelTrajectory;
 use crate::interaction::{InputKink, LinearInteraction, SettledTail, TimeHistory};
 use crate::spectrum::{
     level_db, Band, BandLevel, LineSpectrum, PeriodRecord, Reference, SlopeJump,
@@ -114,17 +115,21 @@ impl ImpactSpectra {
         interaction: &LinearInteraction,
         bands: &[Band],
     ) -> Result<Self> {
-        Self::with_tail(history, None, speed, wheel_radius, interaction, bands)
+        Self::with_tail(history, None, None, speed, wheel_radius, interaction, bands)
     }
 
     /// As [`ImpactSpectra::new`], for a history that ends where a [`SettledTail`] of the
-    /// contact force takes over (x₀ is zero there); `None` for a whole revolution.
+    /// contact force takes over (x₀ is zero there); `None` for a whole revolution. With the
+    /// wheel's `trajectory`, x₀'s lines are its Fourier series in closed form where its
+    /// defects have one ([`WheelTrajectory::fourier_coefficients`]), instead of the transform
+    /// of its samples.
     ///
     /// # Errors
     /// As for [`ImpactSpectra::new`].
     pub fn with_tail(
         history: &TimeHistory,
         tail: Option<&SettledTail>,
+        trajectory: Option<&WheelTrajectory>,
         speed: f64,
         wheel_radius: f64,
         interaction: &LinearInteraction,
@@ -148,23 +153,44 @@ impl ImpactSpectra {
         let lines = (limit * period).floor() as usize + 1;
         let rest = tail.map_or_else(Vec::new, |tail| tail.force_dft_lines(lines));
         let force_kinks: Vec<SlopeJump> = history.kinks.iter().map(InputKink::of_force).collect();
-        let input_kinks: Vec<SlopeJump> =
-            history.kinks.iter().map(InputKink::of_trajectory).collect();
         let force = PeriodRecord {
             recorded: &history.contact_force,
             tail: &rest,
             kinks: &force_kinks,
         };
-        // x₀ is zero over the tail: it starts after the last defect.
-        let trajectory = PeriodRecord {
-            recorded: &history.trajectory,
-            tail: &[],
-            kinks: &input_kinks,
+        let checked = |full: LineSpectrum| {
+            full.check_bands(bands)?;
+            Ok::<_, crate::Error>(full.into_truncated(limit))
         };
-        let [force, trajectory] =
-            LineSpectrum::from_records_and_tails([force, trajectory], step, period, limit)?
-                .map(|full| full.check_bands(bands).map(|()| full.into_truncated(limit)));
-        let (force, trajectory) = (force?, trajectory?);
+        let samples = (period / step).round() as usize;
+        // The closed form has no Nyquist line: the samples give it where the lines reach it.
+        let closed_form = trajectory
+            .filter(|_| 2 * (lines - 1) < samples)
+            .and_then(|t| t.fourier_coefficients(lines));
+        let (force, trajectory) = match closed_form {
+            Some(coefficients) => {
+                let [force] = LineSpectrum::from_records_and_tails([force], step, period, limit)?;
+                let x0 = LineSpectrum::from_fourier_coefficients(
+                    coefficients,
+                    force.fundamental,
+                    force.upper_limit,
+                );
+                (checked(force)?, checked(x0)?)
+            }
+            None => {
+                let input_kinks: Vec<SlopeJump> =
+                    history.kinks.iter().map(InputKink::of_trajectory).collect();
+                // x₀ is zero over the tail: it starts after the last defect.
+                let trajectory = PeriodRecord {
+                    recorded: &history.trajectory,
+                    tail: &[],
+                    kinks: &input_kinks,
+                };
+                let [force, trajectory] =
+                    LineSpectrum::from_records_and_tails([force, trajectory], step, period, limit)?;
+                (checked(force)?, checked(trajectory)?)
+            }
+        };
         let equivalent_roughness = equivalent_roughness(&force, interaction);
         Ok(ImpactSpectra {
             speed,

@@ -171,6 +171,25 @@ impl LineSpectrum {
         Ok(spectra)
     }
 
+    /// The line spectrum of a periodic signal from its complex Fourier coefficients c_m,
+    /// m = 0, 1, …: a₀ = c₀, a_m = √2 c_m (the [module conventions](crate::spectrum) for a
+    /// series without a Nyquist line), complete up to `upper_limit` \[Hz\].
+    pub fn from_fourier_coefficients(
+        coefficients: Vec<Complex64>,
+        fundamental: f64,
+        upper_limit: f64,
+    ) -> Self {
+        let mut lines = coefficients;
+        for a in lines.iter_mut().skip(1) {
+            *a *= std::f64::consts::SQRT_2;
+        }
+        LineSpectrum {
+            fundamental,
+            lines,
+            upper_limit,
+        }
+    }
+
     /// Frequency of line m \[Hz\].
     pub fn frequency(&self, m: usize) -> f64 {
         m as f64 * self.fundamental

@@ -38,7 +38,16 @@ impl CaseSpectra {
         let interaction = LinearInteraction::of_system(&case.system)?;
         let tail = response.tail.as_ref();
         let radius = case.wheel_radius;
-        let spectra = ImpactSpectra::with_tail(history, tail, speed, radius, &interaction, bands)?;
+        let trajectory = Some(&case.trajectory);
+        let spectra = ImpactSpectra::with_tail(
+            history,
+            tail,
+            trajectory,
+            speed,
+            radius,
+            &interaction,
+            bands,
+        )?;
         let bands = spectra.band_levels();
         let in_range: Vec<RoughnessBand> = bands
             .iter()
@@ -106,4 +115,51 @@ pub fn run_cases(cases: &[Case], bands: &[Band]) -> Result<Vec<CaseOutcome>> {
         run_case(case, speed, bands)
     };
     super::map_in_order(cases, one)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::paper;
+    use crate::spectrum::third_octave_bands;
+
+    /// The x₀ lines of a flat of eq. (4) are its Fourier series in closed form; the transform
+    /// of its samples approaches them to its aliases, some (m/N)³ of a line: 1.25·10⁻⁴ at the
+    /// band step's highest line (m/N = 0.05), 5·10⁻⁴ dB. The force and R_eq do not depend on
+    /// which gives x₀.
+    #[test]
+    fn a_flats_input_lines_are_those_its_samples_approach() {
+        let bands = third_octave_bands();
+        for (flat, speed_kmh) in [(0, 30.0), (3, 120.0)] {
+            let case = Case::reference()
+                .with_defect(paper::fig13_flats()[flat].clone())
+                .unwrap();
+            let speed = speed_kmh / 3.6;
+            let outcome = run_case(&case, speed, &bands).unwrap();
+            let response = &outcome.response;
+            let interaction = LinearInteraction::of_system(&outcome.case.system).unwrap();
+            let sampled = ImpactSpectra::with_tail(
+                response.history.as_ref().unwrap(),
+                response.tail.as_ref(),
+                None,
+                speed,
+                case.wheel_radius,
+                &interaction,
+                &bands,
+            )
+            .unwrap();
+            let closed = &outcome.spectra.spectra;
+            assert_ne!(closed.trajectory, sampled.trajectory, "the same path twice");
+            assert_eq!(closed.force, sampled.force);
+            assert_eq!(closed.equivalent_roughness, sampled.equivalent_roughness);
+            for (a, b) in outcome.spectra.bands.iter().zip(sampled.band_levels()) {
+                let (a, b) = (a.trajectory_db(), b.trajectory_db());
+                let close = (a - b).abs() < 5e-4 || (a == b);
+                assert!(
+                    close,
+                    "{speed_kmh} km/h: {a} dB against {b} dB from the samples"
+                );
+            }
+        }
+    }
 }
