@@ -13,6 +13,9 @@
 //! Spectra are [`LineSpectrum`]s (the scaling of [`crate::spectrum`]); the mean line is dropped,
 //! the static state being not part of the fluctuation.
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
 use num_complex::Complex64;
 
 use crate::contact::{ContactLaw, HertzContact};
@@ -23,6 +26,21 @@ use crate::spectrum::LineSpectrum;
 use crate::track::{RationalReceptance, TrackReceptance};
 use crate::units::{require_positive, Unit};
 use crate::wheel::{LumpedWheel, WheelModel};
+
+/// Receptance sums a thread keeps: the three loads of a sweep at one speed, and one more.
+const KEPT_SUMS: usize = 4;
+
+/// The receptance sums of an interaction at the lines of a fundamental.
+struct KeptSums {
+    interaction: LinearInteraction,
+    fundamental: f64,
+    sums: Rc<[Complex64]>,
+}
+
+thread_local! {
+    /// This thread's most recently used receptance sums, the newest last.
+    static KEPT: RefCell<Vec<KeptSums>> = const { RefCell::new(Vec::new()) };
+}
 
 /// Wheel, linearised contact spring and track of eq. (9).
 #[derive(Debug, Clone, PartialEq)]
@@ -131,7 +149,42 @@ impl LinearInteraction {
     /// f₁ [Hz], each [`Receptances::sum`] to the bit: [`LANES`] lines at a time, compiled for
     /// the widest registers the processor has, for a lumped wheel on a rational track (a
     /// sweep's), one at a time otherwise.
-    pub(crate) fn receptance_sums(&self, fundamental: f64, count: usize) -> Vec<Complex64> {
+    ///
+    /// A thread keeps the sums it made last ([`KEPT_SUMS`]): a sweep's cases at one speed and
+    /// load differ in their defect alone, and so share them.
+    pub(crate) fn receptance_sums(&self, fundamental: f64, count: usize) -> Rc<[Complex64]> {
+        KEPT.with(|kept| {
+            let mut kept = kept.borrow_mut();
+            let same = |k: &KeptSums| {
+                k.fundamental.to_bits() == fundamental.to_bits()
+                    && k.sums.len() >= count
+                    && k.interaction == *self
+            };
+            if let Some(at) = kept.iter().position(same) {
+                let entry = kept.remove(at);
+                let sums = Rc::clone(&entry.sums);
+                kept.push(entry);
+                return if sums.len() == count {
+                    sums
+                } else {
+                    Rc::from(&sums[..count])
+                };
+            }
+            let sums: Rc<[Complex64]> = self.sums_at_lines(fundamental, count).into();
+            if kept.len() == KEPT_SUMS {
+                kept.remove(0);
+            }
+            kept.push(KeptSums {
+                interaction: self.clone(),
+                fundamental,
+                sums: Rc::clone(&sums),
+            });
+            sums
+        })
+    }
+
+    /// [`LinearInteraction::receptance_sums`], made afresh.
+    fn sums_at_lines(&self, fundamental: f64, count: usize) -> Vec<Complex64> {
         match (&self.wheel, &self.track) {
             (WheelModel::Lumped(wheel), TrackReceptance::Rational(track)) => pulp::Arch::new()
                 .dispatch(LumpedOnRational {
@@ -229,6 +282,39 @@ mod tests {
             RationalReceptance::wu_thompson_2002().into(),
         )
         .unwrap()
+    }
+
+    #[test]
+    fn kept_sums_are_those_made_afresh_for_their_interaction_alone() {
+        let (light, heavy) = (paper(50e3), paper(100e3));
+        // To the bit (line 0, at rest, is no number: the wheel's mass has no receptance there).
+        let bits = |sums: &[Complex64]| -> Vec<(u64, u64)> {
+            sums.iter()
+                .map(|z| (z.re.to_bits(), z.im.to_bits()))
+                .collect()
+        };
+        let fresh = |i: &LinearInteraction, f1, count| bits(&i.sums_at_lines(f1, count));
+        // Made, then taken from what the thread keeps, with another interaction between.
+        for _ in 0..2 {
+            for interaction in [&light, &heavy] {
+                let sums = interaction.receptance_sums(2.88, 40);
+                assert_eq!(bits(&sums), fresh(interaction, 2.88, 40));
+            }
+        }
+        // Fewer lines from kept ones; another fundamental is made afresh.
+        assert_eq!(
+            bits(&heavy.receptance_sums(2.88, 25)),
+            fresh(&heavy, 2.88, 25)
+        );
+        assert_eq!(
+            bits(&heavy.receptance_sums(3.0, 40)),
+            fresh(&heavy, 3.0, 40)
+        );
+        assert_ne!(
+            fresh(&light, 2.88, 40),
+            fresh(&heavy, 2.88, 40),
+            "the loads must differ"
+        );
     }
 
     #[test]
