@@ -20,7 +20,7 @@ use std::f64::consts::TAU;
 
 use num_complex::Complex64;
 
-use crate::spectrum::lanes::ANCHOR_BLOCK;
+use crate::spectrum::lanes::{Lanes, ANCHOR_BLOCK, LANES};
 
 /// The closed-form rest of a revolution's contact force, from the sample the run stopped at.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,7 +62,7 @@ impl SettledTail {
     /// The tail's part of line m of the revolution's discrete Fourier transform,
     /// Σ_{k=k_s}^{N−1} f_k e^{−2πimk/N} \[N\].
     pub fn force_dft(&self, m: usize) -> Complex64 {
-        self.force_dft_from(m, 1, &self.decays())[0]
+        self.force_dft_from(m, 1, &self.grouped())[0]
     }
 
     /// [`SettledTail::force_dft`] of the lines 0 … count − 1.
@@ -76,44 +76,82 @@ impl SettledTail {
         self.modes.iter().map(|(_, z)| z.powf(len)).collect()
     }
 
+    /// The modes as the lines sum them: conjugate pairs gone by the end of the revolution
+    /// together ([`GonePair`]), every other mode alone with its amplification over the tail.
+    fn grouped(&self) -> Grouped {
+        let decays = self.decays();
+        let gone = |i: usize| decays[i].norm_sqr() < DIED_OUT * DIED_OUT;
+        let mut used = vec![false; self.modes.len()];
+        let mut grouped = Grouped::default();
+        for (i, &(a, z)) in self.modes.iter().enumerate() {
+            if used[i] {
+                continue;
+            }
+            used[i] = true;
+            // The partner's ratio is the conjugate to the bit: RK4's amplification and the
+            // pairs' products of conjugates are.
+            let partner = (i + 1..self.modes.len()).find(|&j| {
+                let w = self.modes[j].1;
+                !used[j] && z.im != 0.0 && w.re == z.re && w.im == -z.im && gone(i) && gone(j)
+            });
+            match partner {
+                Some(j) => {
+                    used[j] = true;
+                    grouped.pairs.push(GonePair::of(a, self.modes[j].0, z));
+                }
+                None => grouped.single.push((a, z, decays[i])),
+            }
+        }
+        grouped
+    }
+
     /// Lines first … first + count − 1 by recurrences on the unit phasors: no transcendental
-    /// function per line. The phasors of the block are laid out first, so that the sum over
-    /// the modes runs down plain arrays, lines side by side in the vector registers.
+    /// function per line. The phasors of the block are laid out first, [`LANES`] lines at a
+    /// time (each chunk's its first line's times fixed powers, one product per chunk chained
+    /// from line to line), so that the sum over the modes runs down plain arrays, lines side
+    /// by side in the vector registers.
     #[inline(always)]
-    fn force_dft_from(&self, first: usize, count: usize, decays: &[Complex64]) -> Vec<Complex64> {
+    fn force_dft_from(&self, first: usize, count: usize, modes: &Grouped) -> Vec<Complex64> {
         let n = self.samples;
         let len = n - self.start;
         let unit =
             |numerator: usize| Complex64::from_polar(1.0, -TAU * (numerator % n) as f64 / n as f64);
-        // Line m needs w^m, w^{m·len} and w^{m·k_s}, each the previous line's times a step.
-        let (mut w, mut w_len, mut w_start) = (
-            unit(first),
-            unit(first * len % n),
-            unit(first * self.start % n),
-        );
-        let (step, step_len, step_start) = (unit(1), unit(len), unit(self.start));
+        // Line m needs w^m, w^{m·len} and w^{m·k_s}.
+        let phasors_at = |m: usize| [unit(m), unit(m % n * len), unit(m % n * self.start)];
+        let lanes: [[Complex64; 3]; LANES] = std::array::from_fn(phasors_at);
+        let powers = [0, 1, 2].map(|i| Lanes::of(|j| lanes[j][i]));
+        let stride = phasors_at(LANES);
+        let mut base = phasors_at(first);
         let mut phasors = Phasors::with_capacity(count);
-        let mut starts = Vec::with_capacity(count);
+        let mut start_of = Vec::with_capacity(count);
         let mut lines = Vec::with_capacity(count);
-        for m in first..first + count {
-            let mean = if m.is_multiple_of(n) {
-                Complex64::new(len as f64, 0.0)
-            } else {
-                (1.0 - w_len) / (1.0 - w)
-            };
-            lines.push(self.load * mean);
-            phasors.push(w, w_len);
-            starts.push(w_start);
-            w *= step;
-            w_len *= step_len;
-            w_start *= step_start;
+        for chunk in (first..first + count).step_by(LANES) {
+            let width = LANES.min(first + count - chunk);
+            let [w, w_len, w_start] = [0, 1, 2].map(|i| powers[i].times(base[i]));
+            // Σ_{j<len} w^{mj} of the load: (1 − w^{m·len})/(1 − w^m).
+            let mean = w_len.subtracted_from_one().div(&w.subtracted_from_one());
+            phasors.extend(&w, &w_len, width);
+            for j in 0..width {
+                lines.push(self.load * mean.get(j));
+            }
+            start_of.extend((0..width).map(|j| w_start.get(j)));
+            for (phasor, step) in base.iter_mut().zip(&stride) {
+                *phasor *= step;
+            }
+        }
+        if first.is_multiple_of(n) {
+            // Line 0 (and every N-th): w^m = 1, the load's sum is len.
+            lines[0] = self.load * Complex64::new(len as f64, 0.0);
         }
         let (mut sum_re, mut sum_im) = (vec![0.0; count], vec![0.0; count]);
-        for ((a, z), z_len) in self.modes.iter().zip(decays) {
+        for (a, z, z_len) in &modes.single {
             // Σ_{j<len} (z w^m)^j, with (z w^m)^len = z^len w^{m·len}.
             phasors.add_geometric_sums(*a, *z, *z_len, (&mut sum_re, &mut sum_im));
         }
-        for (i, (line, start)) in lines.iter_mut().zip(starts).enumerate() {
+        for pair in &modes.pairs {
+            phasors.add_pair_sums(pair, (&mut sum_re, &mut sum_im));
+        }
+        for (i, (line, start)) in lines.iter_mut().zip(start_of).enumerate() {
             *line = start * (*line + Complex64::new(sum_re[i], sum_im[i]));
         }
         lines
@@ -133,11 +171,11 @@ impl pulp::WithSimd for TailLines<'_> {
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _: S) -> Vec<Complex64> {
         let (tail, count) = (self.tail, self.count);
-        let decays = tail.decays();
+        let modes = tail.grouped();
         let mut lines = Vec::with_capacity(count);
         // Each block starts from exact unit phasors and steps through its lines by products.
         for first in (0..count).step_by(ANCHOR_BLOCK) {
-            lines.extend(tail.force_dft_from(first, ANCHOR_BLOCK.min(count - first), &decays));
+            lines.extend(tail.force_dft_from(first, ANCHOR_BLOCK.min(count - first), &modes));
         }
         lines
     }
@@ -148,29 +186,100 @@ impl pulp::WithSimd for TailLines<'_> {
 /// Every mode of a revolution at 10 km/h is below it (the slowest, 88 s⁻¹ over 1 s, at 10⁻³⁸).
 const DIED_OUT: f64 = 8.673617379884035e-19;
 
-/// The phasors w^m and w^{m·len} of a block of lines, real and imaginary parts apart.
+/// The modes of a tail grouped for its lines ([`SettledTail::grouped`]).
+#[derive(Default)]
+struct Grouped {
+    /// Conjugate pairs gone by the end of the revolution.
+    pairs: Vec<GonePair>,
+    /// Every other mode: its amplitude, ratio and amplification over the tail.
+    single: Vec<(Complex64, Complex64, Complex64)>,
+}
+
+/// Two modes of conjugate ratios z and z̄ and amplitudes a and b, gone by the end of the
+/// revolution, summed as one: a/(1 − zu) + b/(1 − z̄u) = (c₀ − c₁u)/(1 − pu + qu²), with
+/// c₀ = a + b, c₁ = a z̄ + b z, p = 2 Re z, q = |z|². One quotient where there were two.
+struct GonePair {
+    c0: Complex64,
+    c1: Complex64,
+    p: f64,
+    q: f64,
+}
+
+impl GonePair {
+    fn of(a: Complex64, b: Complex64, z: Complex64) -> Self {
+        GonePair {
+            c0: a + b,
+            c1: a * z.conj() + b * z,
+            p: 2.0 * z.re,
+            q: z.norm_sqr(),
+        }
+    }
+}
+
+/// The phasors w^m, w^{m·len} and w^{2m} of a block of lines, real and imaginary parts
+/// apart, in whole chunks of [`LANES`] lines (the last one's lanes past the block unused).
 struct Phasors {
-    re: Vec<f64>,
-    im: Vec<f64>,
-    len_re: Vec<f64>,
-    len_im: Vec<f64>,
+    re: Vec<[f64; LANES]>,
+    im: Vec<[f64; LANES]>,
+    len_re: Vec<[f64; LANES]>,
+    len_im: Vec<[f64; LANES]>,
+    square_re: Vec<[f64; LANES]>,
+    square_im: Vec<[f64; LANES]>,
+    /// Lines of the block.
+    lines: usize,
 }
 
 impl Phasors {
     fn with_capacity(count: usize) -> Self {
+        let chunks = count.div_ceil(LANES);
+        let room = || Vec::with_capacity(chunks);
         Phasors {
-            re: Vec::with_capacity(count),
-            im: Vec::with_capacity(count),
-            len_re: Vec::with_capacity(count),
-            len_im: Vec::with_capacity(count),
+            re: room(),
+            im: room(),
+            len_re: room(),
+            len_im: room(),
+            square_re: room(),
+            square_im: room(),
+            lines: 0,
         }
     }
 
-    fn push(&mut self, w: Complex64, w_len: Complex64) {
+    /// A chunk of w^m and w^{m·len} of which `width` lines are the block's, with w^{2m}.
+    #[inline(always)]
+    fn extend(&mut self, w: &Lanes, w_len: &Lanes, width: usize) {
+        let square = w.mul(w);
         self.re.push(w.re);
         self.im.push(w.im);
         self.len_re.push(w_len.re);
         self.len_im.push(w_len.im);
+        self.square_re.push(square.re);
+        self.square_im.push(square.im);
+        self.lines += width;
+    }
+
+    /// The block's lines of a phasor's parts.
+    #[inline(always)]
+    fn of<'a>(&self, parts: &'a [[f64; LANES]]) -> &'a [f64] {
+        &parts.as_flattened()[..self.lines]
+    }
+
+    /// Adds a gone pair's (c₀ − c₁u)/(1 − pu + qu²) at u = w^m to each line's sum.
+    #[inline(always)]
+    fn add_pair_sums(&self, pair: &GonePair, (sum_re, sum_im): (&mut [f64], &mut [f64])) {
+        let lines = self.lines;
+        let (re, im) = (self.of(&self.re), self.of(&self.im));
+        let (square_re, square_im) = (self.of(&self.square_re), self.of(&self.square_im));
+        let (sum_re, sum_im) = (&mut sum_re[..lines], &mut sum_im[..lines]);
+        let GonePair { c0, c1, p, q } = *pair;
+        for i in 0..lines {
+            let num_re = c0.re - (c1.re * re[i] - c1.im * im[i]);
+            let num_im = c0.im - (c1.re * im[i] + c1.im * re[i]);
+            let den_re = 1.0 - p * re[i] + q * square_re[i];
+            let den_im = q * square_im[i] - p * im[i];
+            let scale = 1.0 / (den_re * den_re + den_im * den_im);
+            sum_re[i] += (num_re * den_re + num_im * den_im) * scale;
+            sum_im[i] += (num_im * den_re - num_re * den_im) * scale;
+        }
     }
 
     /// Adds a (1 − z_len w^{m·len})/(1 − z w^m) to each line's sum (its real and imaginary
@@ -183,9 +292,9 @@ impl Phasors {
         z_len: Complex64,
         (sum_re, sum_im): (&mut [f64], &mut [f64]),
     ) {
-        let lines = self.re.len();
-        let (re, im) = (&self.re[..lines], &self.im[..lines]);
-        let (len_re, len_im) = (&self.len_re[..lines], &self.len_im[..lines]);
+        let lines = self.lines;
+        let (re, im) = (self.of(&self.re), self.of(&self.im));
+        let (len_re, len_im) = (self.of(&self.len_re), self.of(&self.len_im));
         let (sum_re, sum_im) = (&mut sum_re[..lines], &mut sum_im[..lines]);
         if z_len.norm_sqr() < DIED_OUT * DIED_OUT {
             // a / (1 − z w^m): the mode is gone by the end of the revolution.

@@ -76,6 +76,17 @@ impl Lanes {
         sum
     }
 
+    /// Lane by lane, 1 − self.
+    #[inline(always)]
+    pub fn subtracted_from_one(&self) -> Lanes {
+        let mut difference = *self;
+        for j in 0..LANES {
+            difference.re[j] = 1.0 - self.re[j];
+            difference.im[j] = 0.0 - self.im[j];
+        }
+        difference
+    }
+
     /// Lane by lane, self / other.
     #[inline(always)]
     pub fn div(&self, other: &Lanes) -> Lanes {
@@ -118,6 +129,7 @@ mod tests {
             assert_eq!(a.div(&b).get(j), x / y);
             assert_eq!(b.divide(3.0).get(j), 3.0 / y);
             assert_eq!(a.times(y).get(j), x * y);
+            assert_eq!(a.subtracted_from_one().get(j), 1.0 - x);
         }
     }
 }
