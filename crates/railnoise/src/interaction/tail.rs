@@ -139,9 +139,9 @@ impl SettledTail {
                 *phasor *= step;
             }
         }
-        if first.is_multiple_of(n) {
-            // Line 0 (and every N-th): w^m = 1, the load's sum is len.
-            lines[0] = self.load * Complex64::new(len as f64, 0.0);
+        // Lines 0, N, 2N, …: w^m = 1, and the load's sum is len.
+        for m in (first.next_multiple_of(n)..first + count).step_by(n) {
+            lines[m - first] = self.load * Complex64::new(len as f64, 0.0);
         }
         let (mut sum_re, mut sum_im) = (vec![0.0; count], vec![0.0; count]);
         for (a, z, z_len) in &modes.single {
@@ -371,8 +371,9 @@ mod tests {
     #[test]
     fn the_lines_by_recurrence_are_the_lines_one_by_one() {
         let tail = tail();
-        let lines = tail.force_dft_lines(1_500);
-        for m in [0, 1, 511, 512, 513, 1_499] {
+        // Past N = 2 000 too: line N is the mean's, w^N = 1.
+        let lines = tail.force_dft_lines(2_100);
+        for m in [0, 1, 511, 512, 513, 1_499, 2_000, 2_001] {
             let exact = tail.force_dft(m);
             // Up to 511 products of unit phasors since the block's exact start.
             assert!(
