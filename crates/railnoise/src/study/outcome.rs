@@ -150,6 +150,22 @@ mod tests {
             .unwrap();
             let closed = &outcome.spectra.spectra;
             assert_ne!(closed.trajectory, sampled.trajectory, "the same path twice");
+            // The lines themselves, phases too (the record's first sample is at s = 0; one
+            // step's offset would turn line 200 by 0.06 rad at 120 km/h): the aliases and the
+            // rounding are below 10⁻⁸ of the largest line (the mean) for the first 200.
+            let largest = (closed.trajectory.lines.iter().take(200))
+                .map(|a| a.norm())
+                .fold(0.0, f64::max);
+            for (m, (a, b)) in (closed.trajectory.lines.iter())
+                .zip(&sampled.trajectory.lines)
+                .enumerate()
+                .take(200)
+            {
+                assert!(
+                    (a - b).norm() < 1e-8 * largest,
+                    "{speed_kmh} km/h, line {m}: {a} {b}"
+                );
+            }
             assert_eq!(closed.force, sampled.force);
             assert_eq!(closed.equivalent_roughness, sampled.equivalent_roughness);
             for (a, b) in outcome.spectra.bands.iter().zip(sampled.band_levels()) {
