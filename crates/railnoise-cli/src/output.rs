@@ -320,30 +320,22 @@ fn check_finite(name: &str, contents: &[u8]) -> Result<()> {
         return Ok(());
     }
     let mut reader = csv::Reader::from_reader(contents);
-    let header = reader.byte_headers().cloned().unwrap_or_default();
-    let mut record = csv::ByteRecord::new();
-    let mut row = 0;
-    loop {
-        match reader.read_byte_record(&mut record) {
-            Ok(false) => return Ok(()),
-            Ok(true) => {}
-            Err(_) => {
-                row += 1;
-                continue;
+    let header = reader.headers().cloned().unwrap_or_default();
+    for (row, record) in reader.records().enumerate() {
+        let Ok(record) = record else { continue };
+        for (column, cell) in record.iter().enumerate() {
+            if cell.parse::<f64>().is_ok_and(|v| !v.is_finite()) {
+                return Err(InputError(format!(
+                    "{name}, row {}, column {}: {cell}; the inputs lead beyond the numbers the \
+                     model can represent (nothing was written): check the values that feed it",
+                    row + 1,
+                    header.get(column).unwrap_or("?")
+                ))
+                .into());
             }
         }
-        row += 1;
-        if let Some(column) = record.iter().position(non_finite) {
-            let cell = String::from_utf8_lossy(&record[column]);
-            let column = header.get(column).map(String::from_utf8_lossy);
-            return Err(InputError(format!(
-                "{name}, row {row}, column {}: {cell}; the inputs lead beyond the numbers the \
-                 model can represent (nothing was written): check the values that feed it",
-                column.as_deref().unwrap_or("?"),
-            ))
-            .into());
-        }
     }
+    Ok(())
 }
 
 /// Whether `text` holds `inf` or `nan` in any case: both have an `n`, which is looked for
@@ -355,15 +347,6 @@ fn spells_inf_or_nan(text: &[u8]) -> bool {
     };
     (0..text.len())
         .any(|p| text[p] | 0x20 == b'n' && ((p >= 1 && spells(p - 1, b"inf")) || spells(p, b"nan")))
-}
-
-/// Whether a cell is a number that is not finite.
-fn non_finite(cell: &[u8]) -> bool {
-    cell.iter().any(|b| matches!(b, b'i' | b'I' | b'n' | b'N'))
-        && std::str::from_utf8(cell)
-            .ok()
-            .and_then(|text| text.parse::<f64>().ok())
-            .is_some_and(|v| !v.is_finite())
 }
 
 #[cfg(test)]

@@ -66,8 +66,8 @@ fn add_flat_lines(
     for (m, line) in lines.iter_mut().enumerate() {
         if m.is_multiple_of(ANCHOR_EVERY) {
             let turns = m as f64;
-            at_middle = phasor(-(turns * middle_turns).fract());
-            at_half = phasor((turns * half_turns).fract());
+            at_middle = phasor(-turns * middle_turns);
+            at_half = phasor(turns * half_turns);
         }
         let theta = TAU * m as f64 * half_turns;
         *line += scale * shape(theta, at_half.im) * at_middle;

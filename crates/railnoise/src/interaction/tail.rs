@@ -80,7 +80,7 @@ impl SettledTail {
     /// together ([`GonePair`]), every other mode alone with its amplification over the tail.
     fn grouped(&self) -> Grouped {
         let decays = self.decays();
-        let gone = |i: usize| decays[i].norm_sqr() < DIED_OUT * DIED_OUT;
+        let gone = |i: usize| gone_by_the_end(decays[i]);
         let mut used = vec![false; self.modes.len()];
         let mut grouped = Grouped::default();
         for (i, &(a, z)) in self.modes.iter().enumerate() {
@@ -185,6 +185,12 @@ impl pulp::WithSimd for TailLines<'_> {
 /// leave out their last term: 2⁻⁶⁰, a hundredth of the rounding of the 1 it is taken from.
 /// Every mode of a revolution at 10 km/h is below it (the slowest, 88 s⁻¹ over 1 s, at 10⁻³⁸).
 const DIED_OUT: f64 = 8.673617379884035e-19;
+
+/// Whether a mode of amplification `z_len` over the tail is gone by its end ([`DIED_OUT`]).
+#[inline(always)]
+fn gone_by_the_end(z_len: Complex64) -> bool {
+    z_len.norm_sqr() < DIED_OUT * DIED_OUT
+}
 
 /// The modes of a tail grouped for its lines ([`SettledTail::grouped`]).
 #[derive(Default)]
@@ -296,7 +302,7 @@ impl Phasors {
         let (re, im) = (self.of(&self.re), self.of(&self.im));
         let (len_re, len_im) = (self.of(&self.len_re), self.of(&self.len_im));
         let (sum_re, sum_im) = (&mut sum_re[..lines], &mut sum_im[..lines]);
-        if z_len.norm_sqr() < DIED_OUT * DIED_OUT {
+        if gone_by_the_end(z_len) {
             // a / (1 − z w^m): the mode is gone by the end of the revolution.
             for i in 0..lines {
                 let (den_re, den_im) = one_minus_product(z, re[i], im[i]);

@@ -327,14 +327,15 @@ impl LineSpectrum {
     /// the lines' own frequencies.
     fn first_line_at_or_above(&self, edge: f64, from: usize) -> usize {
         let len = self.lines.len();
-        let mut m = ((edge / self.fundamental).floor() as usize).clamp(from, len.max(from));
+        let from = from.min(len);
+        let mut m = ((edge / self.fundamental).floor() as usize).clamp(from, len);
         while m > from && self.frequency(m - 1) >= edge {
             m -= 1;
         }
         while m < len && self.frequency(m) < edge {
             m += 1;
         }
-        m.min(len).max(from.min(len))
+        m
     }
 }
 
